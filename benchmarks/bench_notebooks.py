@@ -6,30 +6,25 @@ built (their browser code is sent once per kernel). The target is 15 s a noteboo
 
 from __future__ import annotations
 
+import sys
 import tempfile
 import time
 from pathlib import Path
 
 import nbformat
-from jupyter_client.manager import KernelManager
-from nbclient import NotebookClient
 
-NOTEBOOKS = sorted((Path(__file__).parents[1] / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+ROOT = Path(__file__).parents[1]
+sys.path.insert(0, str(ROOT / "docs" / "hooks"))
+import notebooks as hook  # noqa: E402  (docs/hooks/notebooks.py: the project's one runner)
+
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
 TARGET_S = 15.0
 
 
 def run_seconds(path: Path, folder: str) -> float:
     notebook = nbformat.read(path, as_version=4)
-    # Local sockets (ipc) rather than TCP on loopback: no warning about unencrypted TCP.
-    kernel = KernelManager(kernel_name="python3", transport="ipc", ip=str(Path(folder) / "k"))
-    client = NotebookClient(
-        notebook, km=kernel, timeout=120, resources={"metadata": {"path": folder}}
-    )
     start = time.perf_counter()
-    try:
-        client.execute()
-    finally:
-        kernel.shutdown_kernel(now=True)  # nbclient stops only the kernels it started itself
+    hook.run_to_end(hook.execute(notebook, Path(folder)))
     return time.perf_counter() - start
 
 

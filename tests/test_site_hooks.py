@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import concurrent.futures
 import importlib.util
 import io
 import os
@@ -11,15 +12,7 @@ import nbformat
 import pytest
 from mkdocs.exceptions import PluginError
 
-HOOKS = Path(__file__).resolve().parents[1] / "docs" / "hooks"
-
-
-def load(name: str):
-    spec = importlib.util.spec_from_file_location(f"site_hook_{name}", HOOKS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
+from tests.support.hooks import load
 
 notebooks = load("notebooks")
 performance = load("performance")
@@ -107,6 +100,18 @@ def test_executes_once_and_then_reuses_the_cache(tmp_path, monkeypatch):
     assert list(notebooks.executed([nb], cache).values()) == [run]
 
 
+def test_two_asking_at_once_for_one_notebook_run_it_once(tmp_path):
+    # The site's build and a notebook test, on two workers, want the same notebook.
+    runs = tmp_path / "runs.txt"
+    nb = write(tmp_path / "05_once.ipynb", f"open({str(runs)!r}, 'a').write('ran\\n')")
+    cache = tmp_path / "cache"
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        asked = [pool.submit(notebooks.executed, [nb], cache) for _ in range(2)]
+        copies = [future.result() for future in asked]
+    assert copies[0] == copies[1]
+    assert runs.read_text() == "ran\n"
+
+
 def test_the_pre_build_step_executes_a_folder_into_the_cache_the_build_reads(
     tmp_path, capsys, monkeypatch
 ):
@@ -115,15 +120,15 @@ def test_the_pre_build_step_executes_a_folder_into_the_cache_the_build_reads(
     nb = write(folder / "01_sum.ipynb", "print(3 * 3)")
     cache = tmp_path / "cache"
     assert notebooks.main([str(folder), "--cache", str(cache)]) == 0
-    (run,) = cache.glob("01_sum-*.ipynb")
-    assert capsys.readouterr().out == f"{nb} -> {run}\n"
-    assert nbformat.read(run, as_version=4).cells[0].outputs[0]["text"] == "9\n"
+    (page,) = cache.glob("01_sum-*.page.ipynb")
+    assert capsys.readouterr().out == f"{nb} -> {page}\n"
+    assert nbformat.read(page, as_version=4).cells[0].outputs[0]["text"] == "9\n"
 
     async def must_not_run(*args):
         raise AssertionError("the build executed again what the pre-build step had cached")
 
     monkeypatch.setattr(notebooks, "_execute", must_not_run)
-    assert notebooks.executed([nb], cache) == {nb: run}
+    assert notebooks.pages([nb], cache) == {nb: page}
 
 
 def test_a_failing_cell_fails_the_build(tmp_path):
@@ -137,7 +142,7 @@ def test_a_live_widget_fails_the_build(tmp_path):
     nb = write(tmp_path / "03_slider.ipynb", "import ipywidgets\nipywidgets.IntSlider()")
     dead = r"03_slider.ipynb: cells \[0\] display interactive widgets that are not live figures"
     with pytest.raises(PluginError, match=dead):
-        notebooks.executed([nb], tmp_path / "cache")
+        notebooks.pages([nb], tmp_path / "cache")
 
 
 def test_unused_executions_are_removed_after_an_hour(tmp_path):
@@ -149,7 +154,7 @@ def test_unused_executions_are_removed_after_an_hour(tmp_path):
     recent.write_text("{}")
     os.utime(old, (0, 0))
     notebooks.executed([nb], cache)
-    assert sorted(cache.iterdir()) == sorted([current, recent])
+    assert sorted(cache.glob("*.ipynb")) == sorted([current, recent])
 
 
 # ---------------------------------------------------------------------- performance hook

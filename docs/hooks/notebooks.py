@@ -14,8 +14,10 @@
   source of truth) mounts the same live figure as JupyterLab shows, without a kernel.
 * Cache: an executed notebook is kept in ``.cache/site-notebooks/`` under a key hashed
   from the notebook, every source file of ``cubic_curves`` and the versions of the
-  libraries that draw and compute; only a changed key executes again (several at once).
-  Executions unused for an hour are removed.
+  libraries that draw and compute; only a changed key executes again (several at once, and
+  never the same one twice at once). Beside it is the copy its page is built from.
+  Executions unused for an hour are removed. The notebook tests read their outputs from the
+  same cache (tests/support/notebooks.py), so a notebook runs once for the tests and the site.
 * Pages: a stray copy of the code-cell CSS that mkdocs-jupyter leaves at the end of each
   notebook page is removed.
 
@@ -37,6 +39,7 @@ import base64
 import concurrent.futures
 import contextlib
 import copy
+import fcntl
 import fnmatch
 import hashlib
 import html
@@ -46,10 +49,12 @@ import json
 import os
 import platform
 import re
+import tempfile
 import time
 from pathlib import Path
 
 import nbformat
+from jupyter_client.manager import AsyncKernelManager
 from mkdocs.exceptions import PluginError
 from mkdocs.plugins import event_priority
 from mkdocs.structure.files import File
@@ -85,8 +90,9 @@ def _notebooks_dir(config) -> Path:
     return _root(config) / folder if folder else _root(config) / "notebooks"
 
 
-def _cache_dir(config) -> Path:
-    return Path(os.environ.get("CUBIC_CURVES_SITE_CACHE") or _root(config) / CACHE)
+def cache_dir(root: Path) -> Path:
+    """Where executed notebooks are kept for the project at ``root`` (its builds and tests)."""
+    return Path(os.environ.get("CUBIC_CURVES_SITE_CACHE") or root / CACHE)
 
 
 def discover(folder: Path) -> list[Path]:
@@ -156,33 +162,60 @@ def widget_views(nb) -> list[int]:
     ]
 
 
-async def _execute(source: Path, target: Path, limit: asyncio.Semaphore) -> None:
-    async with limit:
-        nb = nbformat.read(source, as_version=4)
+async def execute(nb: nbformat.NotebookNode, folder: Path) -> None:
+    """Run ``nb`` top to bottom in a fresh kernel working in ``folder``: the project's one
+    runner (the site, the notebook tests and `make bench` all run notebooks through it).
+    A cell that raises raises here, with its traceback."""
+    with tempfile.TemporaryDirectory() as sockets:
+        # Local sockets, not TCP on loopback: no port to find, nothing sent in the clear.
+        kernel = AsyncKernelManager(
+            kernel_name="python3", transport="ipc", ip=str(Path(sockets) / "kernel")
+        )
         client = NotebookClient(
             nb,
+            km=kernel,
             timeout=CELL_TIMEOUT,
             startup_timeout=STARTUP_TIMEOUT,
-            kernel_name="python3",
             allow_errors=False,
-            resources={"metadata": {"path": str(source.parent)}},
+            resources={"metadata": {"path": str(folder)}},
         )
         try:
             await client.async_execute()
-        except Exception as error:  # the cell's traceback is in the message
-            raise PluginError(f"{source.name} failed to execute:\n{error}") from error
-    live_figures(nb)
-    cells = widget_views(nb)
-    if cells:
-        raise PluginError(
-            f"{source.name}: cells {cells} display interactive widgets that are not live "
-            "figures; a page cannot run them (use a cubic_curves.figures app or a picture)"
-        )
-    nb.metadata.pop("widgets", None)  # widget state would pull in a widget manager script
-    target.parent.mkdir(parents=True, exist_ok=True)
+        finally:  # nbclient stops only the kernels it started itself
+            if kernel.has_kernel:
+                await kernel.shutdown_kernel(now=True)
+
+
+def run_to_end(coroutine):
+    """Run ``coroutine`` from synchronous code, in a thread of its own: the caller may already
+    run an event loop (a test worker that drives Chromium through Playwright does), and
+    asyncio.run refuses to nest in one."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as thread:
+        return thread.submit(lambda: asyncio.run(coroutine)).result()
+
+
+def _write(nb: nbformat.NotebookNode, target: Path) -> None:
     partial = target.with_suffix(f".{os.getpid()}.tmp")
     nbformat.write(nb, partial)
-    partial.replace(target)  # atomic: a concurrent build never reads half a notebook
+    partial.replace(target)  # atomic: a concurrent reader never reads half a notebook
+
+
+async def _execute(source: Path, target: Path, limit: asyncio.Semaphore) -> None:
+    """Execute ``source`` into the cache as ``target``, unless another process just did."""
+    async with limit:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        with open(target.with_suffix(".lock"), "w") as lock:
+            # One process runs a notebook at a time (the site's build and a notebook test,
+            # each on its own worker); the other waits and reads what the first wrote.
+            await asyncio.to_thread(fcntl.flock, lock, fcntl.LOCK_EX)
+            if target.exists():
+                return
+            nb = nbformat.read(source, as_version=4)
+            try:
+                await execute(nb, source.parent)
+            except Exception as error:  # the cell's traceback is in the message
+                raise PluginError(f"{source.name} failed to execute:\n{error}") from error
+            _write(nb, target)
 
 
 def executed(notebooks: list[Path], cache: Path) -> dict[Path, Path]:
@@ -196,18 +229,40 @@ def executed(notebooks: list[Path], cache: Path) -> dict[Path, Path]:
             limit = asyncio.Semaphore(max(1, min(len(stale), os.cpu_count() or 1)))
             await asyncio.gather(*(_execute(nb, out, limit) for nb, out in stale))
 
-        # A thread of its own: the caller may already run an event loop (a test worker that
-        # drives Chromium through Playwright does), and asyncio.run refuses to nest in one.
-        with concurrent.futures.ThreadPoolExecutor(max_workers=1) as thread:
-            thread.submit(lambda: asyncio.run(run_all())).result()
+        run_to_end(run_all())
     now = time.time()
     for nb, out in result.items():
         os.utime(out)  # in use: a concurrent build's clean-up below leaves it alone
-        for old in cache.glob(f"{nb.stem}-*.ipynb"):
+        for old in cache.glob(f"{nb.stem}-*"):
+            # A run's page copy and lock go with it (name-key.ipynb, .page.ipynb, .lock).
             with contextlib.suppress(FileNotFoundError):  # another build removed it first
-                if old != out and now - old.stat().st_mtime > KEEP_UNUSED:
+                if old.name.split(".")[0] != out.stem and now - old.stat().st_mtime > KEEP_UNUSED:
                     old.unlink()
     return result
+
+
+def page_copy(source: Path, run: Path) -> Path:
+    """The executed notebook ``run`` as its page shows it: each live figure its element, no
+    widget state. Any other widget fails the build: a page cannot run it."""
+    page = run.with_suffix(".page.ipynb")
+    if not page.exists():
+        nb = nbformat.read(run, as_version=4)
+        live_figures(nb)
+        cells = widget_views(nb)
+        if cells:
+            raise PluginError(
+                f"{source.name}: cells {cells} display interactive widgets that are not live "
+                "figures; a page cannot run them (use a cubic_curves.figures app or a picture)"
+            )
+        nb.metadata.pop("widgets", None)  # widget state would pull in a widget manager script
+        _write(nb, page)
+    os.utime(page)
+    return page
+
+
+def pages(notebooks: list[Path], cache: Path) -> dict[Path, Path]:
+    """Map each notebook to the copy its page is built from, executing only what changed."""
+    return {nb: page_copy(nb, run) for nb, run in executed(notebooks, cache).items()}
 
 
 def expand_nav(items, names: list[str]):
@@ -241,7 +296,7 @@ def on_config(config):
 @event_priority(100)  # before mkdocs-jupyter's on_files, which turns .ipynb files into pages
 def on_files(files, config):
     notebooks = discover(_notebooks_dir(config))
-    for source, run in executed(notebooks, _cache_dir(config)).items():
+    for source, run in pages(notebooks, cache_dir(_root(config))).items():
         src_uri = f"{MOUNT}/{source.name}"
         if files.get_file_from_path(src_uri) is not None:
             raise PluginError(f"docs/{src_uri} would hide notebooks/{source.name}")
@@ -264,10 +319,10 @@ def main(argv: list[str] | None = None) -> int:
     root = Path(__file__).resolve().parents[2]
     parser = argparse.ArgumentParser(description=main.__doc__)
     parser.add_argument("folders", nargs="*", type=Path, default=[root / MOUNT])
-    parser.add_argument("--cache", type=Path, default=root / CACHE)
+    parser.add_argument("--cache", type=Path, default=cache_dir(root))
     args = parser.parse_args(argv)
     for folder in args.folders:
-        for source, run in executed(discover(folder), args.cache).items():
+        for source, run in pages(discover(folder), args.cache).items():
             print(f"{source} -> {run}")
     return 0
 
