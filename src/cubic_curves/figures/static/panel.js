@@ -93,7 +93,10 @@ export class Panel {
     // page scrolled (or laid out anew) in that second made the next press miss every point. A
     // press reads the place afresh (the capture phase runs before JSXGraph's own listener).
     this.box.addEventListener("pointerdown", () => (this.board.cPos = []), { capture: true });
-    // JSXGraph makes the board a region; its caption names it (a landmark needs a unique name).
+    // JSXGraph makes the board a region, a landmark of the page; a page with two figures of
+    // one app would list two landmarks of one name. A board is a group inside its figure's,
+    // named by its caption.
+    this.box.setAttribute("role", "group");
     this.box.removeAttribute("aria-label");
     this.box.setAttribute("aria-labelledby", this.caption.id);
     // JSXGraph recomputes the CSS transforms of every ancestor at each pointer move (one
