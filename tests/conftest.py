@@ -47,12 +47,16 @@ def served(site):
 @pytest.fixture(scope="session")
 def every_page(site, served) -> dict[str, dict]:
     """Every page, visited once as a reader's browser shows it (one load and typeset each, the
-    costly part): at 1280 px its report (test_site.PAGE_REPORT), its log and axe-core's serious
-    findings (test_site_a11y); then narrowed to a phone's 390 px, its layout (test_site_phone).
-    Path -> "report", "log", "axe", "phone"."""
+    costly part): at 1280 px its report (test_site.PAGE_REPORT), its log and axe-core's findings
+    (test_site_a11y); then its live figures moved by key and drag (test_site_figures); then
+    narrowed to a phone's 390 px, its layout (test_site_phone) and its figures' boxes again.
+    Path -> "report", "log", "axe" (serious), "figure_axe" (any inside a figure), "figures",
+    "phone"."""
     from test_site import PAGE_REPORT, pages, url_of, visit
-    from test_site_a11y import serious_violations
+    from test_site_a11y import axe_violations, inside_figures, serious
     from test_site_phone import LAYOUT
+
+    from tests.figures.pages import figure_fits, figures_moved
 
     base, browser = served
     visited = {}
@@ -61,13 +65,26 @@ def every_page(site, served) -> dict[str, dict]:
         context, page, log = visit(browser, base, path)
         try:
             report = page.evaluate(PAGE_REPORT)
-            audit = serious_violations(page)
+            violations = axe_violations(page)
+            figure_axe = inside_figures(page, violations)
+            # Moved only after the audit: a press on a figure lets the browser skip drawing the
+            # cells off screen (site.js), and the audit is of the whole page as it loads.
+            figures = figures_moved(page)
+            figure_fits(page, figures)
             page.set_viewport_size({"width": 390, "height": 800})
             phone = page.evaluate(LAYOUT)
+            figure_fits(page, figures)
             # What the page fetches late (search index, speech rules) is in the log; by now it
             # has mostly been quiet for the half second this waits for.
             page.wait_for_load_state("networkidle")
         finally:
             context.close()
-        visited[path] = {"report": report, "log": log, "axe": audit, "phone": phone}
+        visited[path] = {
+            "report": report,
+            "log": log,
+            "axe": serious(violations),
+            "figure_axe": figure_axe,
+            "figures": figures,
+            "phone": phone,
+        }
     return visited

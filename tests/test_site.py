@@ -534,11 +534,9 @@ HTML_LANG = re.compile(r"<html\s[^>]*\blang=\"([^\"]+)\"")
 SWITCHER = re.compile(r'<a href="([^"]*)" hreflang="([a-z]+)" class="md-select__link"')
 GLOSSARY_ROW = re.compile(r"^\| ([^|]+?) \| ([^|]+?) \|", re.M)
 FIELD = re.compile(r"\{[^}]*\}")  # a field of a figure's template, "{name}"
+
+
 # What a figure shows in words: its text and the names of its parts (for a screen reader).
-SHOWN = """e => e.textContent + ' ' + [...e.querySelectorAll('[aria-label]')]
-  .map(n => n.getAttribute('aria-label')).join(' ')"""
-
-
 def edition(site: Path, page: Path) -> str:
     return DANISH if url_of(site, page).startswith(f"{DANISH}/") else "en"
 
@@ -624,36 +622,26 @@ def words(app, language: str) -> set[str]:
 
 
 @pytest.mark.browser
-def test_danish_notebook_pages_mount_their_figures_in_danish(site, served):
+def test_danish_notebook_pages_mount_their_figures_in_danish(site, every_page):
     from cubic_curves.figures import Figure
 
-    base, browser = served
     notebook_pages = sorted((site / DANISH / "notebooks").glob("*/index.html"))
     assert len(notebook_pages) == 6
     found = {}
     for html in notebook_pages:
-        context, page, log = visit(browser, base, url_of(site, html))
-        try:
-            page.evaluate("globalThis.cubicFigures.then(() => true)")
-            roots = page.locator("[data-cubic-figure]")
-            figures = []
-            for index in range(roots.count()):
-                root = roots.nth(index)
-                app = Figure.apps[root.get_attribute("data-app")]
-                shown = root.evaluate(SHOWN)
-                danish = words(app, DANISH)
-                english = {w for w in words(app, "en") if not any(w in d for d in danish)}
-                figures.append(
-                    {
-                        "lang": root.get_attribute("lang"),
-                        "mounted": root.locator("noscript").count() == 0,
-                        "danish words": bool({w for w in danish if w in shown}),
-                        "english words": sorted(w for w in english if w in shown),
-                    }
-                )
-        finally:
-            context.close()
-        assert log["console"] == [] and log["external"] == [] and log["failed"] == []
+        figures = []
+        for figure in every_page[url_of(site, html)]["figures"]:  # as mounted, before a move
+            app = Figure.apps[figure["app"]]
+            danish = words(app, DANISH)
+            english = {w for w in words(app, "en") if not any(w in d for d in danish)}
+            figures.append(
+                {
+                    "lang": figure["lang"],
+                    "mounted": figure["mounted"],
+                    "danish words": bool({w for w in danish if w in figure["shown"]}),
+                    "english words": sorted(w for w in english if w in figure["shown"]),
+                }
+            )
         found[html.parent.name] = figures
     expected = {"lang": DANISH, "mounted": True, "danish words": True, "english words": []}
     assert found == {name: [expected] * max(1, len(figures)) for name, figures in found.items()}

@@ -49,11 +49,15 @@ def context_of(browser, base: str, **options):
     return context
 
 
-def serious_violations(page) -> list[str]:
-    """axe's serious and critical violations on the page as it is: rule, then the nodes."""
+def axe_violations(page) -> list[dict]:
+    """axe-core's violations on the page as it is, of every impact."""
     from axe_playwright_python.sync_playwright import Axe
 
-    violations = Axe().run(page).response["violations"]
+    return Axe().run(page).response["violations"]
+
+
+def serious(violations: list[dict]) -> list[str]:
+    """The serious and critical ones: rule, then the nodes."""
     return [
         f"{v['id']} ({v['impact']}): {v['help']} — "
         + "; ".join(" ".join(node["target"]) for node in v["nodes"][:5])
@@ -61,6 +65,21 @@ def serious_violations(page) -> list[str]:
         for v in violations
         if v["impact"] in SERIOUS
     ]
+
+
+def serious_violations(page) -> list[str]:
+    return serious(axe_violations(page))
+
+
+INSIDE_A_FIGURE = """(targets) => targets.map(
+    target => !!document.querySelector(target)?.closest('[data-cubic-figure]'))"""
+
+
+def inside_figures(page, violations: list[dict]) -> list[str]:
+    """The violations of any impact found inside a live figure: rule and node."""
+    found = [(v["id"], " ".join(node["target"])) for v in violations for node in v["nodes"]]
+    inside = page.evaluate(INSIDE_A_FIGURE, [target for _, target in found]) if found else []
+    return [f"{rule}: {target}" for (rule, target), yes in zip(found, inside, strict=True) if yes]
 
 
 def audit(page, base: str, paths: list[str]) -> dict[str, list[str]]:

@@ -1,5 +1,6 @@
 """Pages of live figures for the browser tests: a folder on a local server, a page opened with
-every request to another host aborted, a figure's element and a page that mounts it."""
+every request to another host aborted, a figure's element and a page that mounts it, and every
+figure of a page moved as a reader moves it."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from _servers import free_port, running
+from playwright.sync_api import Error as PlaywrightError
 from test_site import SETTLED, external
 
 
@@ -84,3 +86,57 @@ def drag(page, target, dx: float, dy: float, steps: int = 5) -> None:
     page.mouse.down()
     page.mouse.move(x + dx, y + dy, steps=steps)
     page.mouse.up()
+
+
+MOVABLE = '[data-point][tabindex="0"], [data-handle][tabindex="0"]'
+# What a figure tells a reader: its text and its controls' names.
+SHOWN = """e => e.textContent + ' ' + [...e.querySelectorAll('[aria-label]')]
+  .map(n => n.getAttribute('aria-label')).join(' ')"""
+FITS = """(root) => {
+    const box = root.getBoundingClientRect();
+    return { right: box.right, left: box.left, width: innerWidth,
+             overflow: root.scrollWidth - root.clientWidth };
+}"""
+
+
+def state(root) -> dict:
+    return json.loads(root.get_attribute("data-state"))
+
+
+def figures_moved(page) -> list[dict]:
+    """Every live figure on the page, moved as a reader moves one: its app, language, whether
+    it replaced its picture, what it shows, and its state as mounted, after an arrow key on its
+    first point and after a drag of that point; ``fits`` is for `figure_fits`. A figure that
+    cannot be moved gets ``error`` (its test fails, not the visit of every page)."""
+    page.evaluate("globalThis.cubicFigures ? globalThis.cubicFigures.then(() => true) : true")
+    roots = page.locator("[data-cubic-figure]")
+    found = []
+    for index in range(roots.count()):
+        root = roots.nth(index)
+        figure = {
+            "app": root.get_attribute("data-app"),
+            "lang": root.get_attribute("lang"),
+            "mounted": root.locator("noscript").count() == 0,
+            "shown": root.evaluate(SHOWN),
+            "states": [state(root)],
+            "fits": {},
+        }
+        try:
+            point = root.locator(MOVABLE).first
+            point.focus()
+            page.keyboard.press("ArrowRight")
+            figure["states"].append(state(root))
+            drag(page, point, 25, -25)
+            figure["states"].append(state(root))
+        except PlaywrightError as error:
+            figure["error"] = str(error)
+        found.append(figure)
+    return found
+
+
+def figure_fits(page, figures: list[dict]) -> None:
+    """Each figure's box against the viewport at its present width, into ``fits[width]``."""
+    width = page.viewport_size["width"]
+    roots = page.locator("[data-cubic-figure]")
+    for index, figure in enumerate(figures):
+        figure["fits"][width] = roots.nth(index).evaluate(FITS)

@@ -16,7 +16,7 @@ import json
 import pytest
 
 from cubic_curves.figures import Figure
-from tests.figures.pages import drag
+from tests.figures.pages import MOVABLE, drag
 from tests.support.lab import ERRORS, RUN_ALL
 
 pytestmark = pytest.mark.browser
@@ -30,7 +30,6 @@ LIVE = [  # notebook, variable, index of its figure
 AUDITED = "03_natural_spline.ipynb"  # axe-core runs on this notebook's page in JupyterLab
 SERIOUS = ("serious", "critical")
 INSIDE_A_FIGURE = "(selector) => !!document.querySelector(selector)?.closest('[data-cubic-figure]')"
-MOVABLE = '[data-point][tabindex="0"], [data-handle][tabindex="0"]'
 FOCUSABLE = f"{MOVABLE}, select, input"
 RUN_NEW_CELL = """async (source) => {
     const app = window.jupyterapp;

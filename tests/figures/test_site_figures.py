@@ -1,9 +1,12 @@
-"""Every live figure on every notebook page of the built site, in Chromium with every request to
-another host aborted: it mounts without a console error, a key and a drag move it, what it
-computes for the new state is what its Python class computes, axe finds nothing in it, and it
-fits a phone's and a laptop's width. A new app is checked here as soon as a notebook shows it.
+"""Every live figure on every notebook page of the built site, both editions, in Chromium with
+every request to another host aborted: it mounts in place of its picture, a key and a drag move
+it, what it computes for each state is what its Python class computes, axe finds nothing in it
+(of any impact), and it fits a phone's and a laptop's width. A new app is checked here as soon
+as a notebook shows it.
 
-The site is the one tests/test_site.py builds once per session; one browser serves all pages.
+The pages are those of the session's one visit of every page (conftest's `every_page`, which
+moves each figure after its audit); its log (console errors, failed and external requests) is
+test_site's check.
 """
 
 from __future__ import annotations
@@ -13,17 +16,22 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_site import built, site  # noqa: F401 - the site, built once per session
 
 from cubic_curves.figures import Figure
-from tests.figures.pages import drag, open_page
 
 pytestmark = [pytest.mark.browser, pytest.mark.xdist_group("site")]
 
 ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+NOTEBOOKS += sorted((ROOT / "notebooks" / "da").glob("[0-9][0-9]_*.ipynb"))
 LIVE = [path for path in NOTEBOOKS if "cubic_curves.figures" in path.read_text("utf-8")]
-MOVABLE = '[data-point][tabindex="0"], [data-handle][tabindex="0"]'
 RELATIVE = 1e-9
+
+
+def page_of(notebook: Path) -> str:
+    edition = "da/" if notebook.parent.name == "da" else ""
+    return f"{edition}notebooks/{notebook.stem}/"
 
 
 def flat(value) -> list[float]:
@@ -60,65 +68,21 @@ def assert_computed_as_in_python(current: dict, name: str) -> None:
         assert np.allclose(got, want, rtol=0, atol=RELATIVE * scale, equal_nan=True), key
 
 
-def state(root) -> dict:
-    return json.loads(root.get_attribute("data-state"))
-
-
-def moved_by_key(page, root) -> dict:
-    before = state(root)
-    root.locator(MOVABLE).first.focus()
-    page.keyboard.press("ArrowRight")
-    after = state(root)
-    assert after != before, "a key moved nothing"
-    return after
-
-
-def moved_by_drag(page, root) -> dict:
-    before = state(root)
-    target = root.locator(MOVABLE).first
-    drag(page, target, 25, -25)
-    after = state(root)
-    assert after != before, "a drag moved nothing"
-    return after
-
-
-def axe_violations(page, selector: str) -> list:
-    from axe_playwright_python.sync_playwright import Axe
-
-    results = Axe().run(page, context=selector)
-    assert results.response["passes"], "axe checked nothing"
-    return [(v["id"], v["help"], len(v["nodes"])) for v in results.response["violations"]]
-
-
-FITS = """(root) => {
-    const box = root.getBoundingClientRect();
-    return { right: box.right, left: box.left, width: innerWidth,
-             overflow: root.scrollWidth - root.clientWidth };
-}"""
-
-
-@pytest.mark.parametrize("notebook", LIVE, ids=[path.stem for path in LIVE])
-def test_every_figure_mounts_moves_computes_as_python_passes_axe_and_fits(site_served, notebook):
-    base, browser = site_served
-    context, page, log = open_page(browser, f"{base}notebooks/{notebook.stem}/")
-    page.evaluate("globalThis.cubicFigures.then(() => true)")
-    roots = page.locator("[data-cubic-figure]")
-    assert roots.count() >= 1, f"{notebook.name} shows no live figure"
-    for index in range(roots.count()):
-        root = roots.nth(index)
-        name = root.get_attribute("data-app")
-        assert root.locator("noscript").count() == 0  # the live figure replaced the picture
-        assert_computed_as_in_python(state(root), name)
-        assert_computed_as_in_python(moved_by_key(page, root), name)
-        assert_computed_as_in_python(moved_by_drag(page, root), name)
-        root.evaluate("(e, index) => e.setAttribute('data-under-test', index)", index)
-        assert axe_violations(page, f'[data-under-test="{index}"]') == [], name
-    for width in (390, 1280):
-        page.set_viewport_size({"width": width, "height": 900})
-        page.wait_for_timeout(300)  # the panels follow their column (a ResizeObserver)
-        for index in range(roots.count()):
-            fits = roots.nth(index).evaluate(FITS)
+@pytest.mark.parametrize("notebook", LIVE, ids=[page_of(path) for path in LIVE])
+def test_every_figure_mounts_moves_computes_as_python_passes_axe_and_fits(every_page, notebook):
+    seen = every_page[page_of(notebook)]
+    assert seen["figures"], f"{notebook.name} shows no live figure"
+    assert seen["figure_axe"] == []
+    for figure in seen["figures"]:
+        name = figure["app"]
+        assert "error" not in figure, (name, figure.get("error"))
+        assert figure["mounted"], f"{name}: the live figure did not replace its picture"
+        mounted, keyed, dragged = figure["states"]
+        assert keyed != mounted, f"{name}: a key moved nothing"
+        assert dragged != keyed, f"{name}: a drag moved nothing"
+        for current in figure["states"]:
+            assert_computed_as_in_python(current, name)
+        assert sorted(figure["fits"]) == [390, 1280]
+        for width, fits in figure["fits"].items():
             assert fits["left"] >= 0 and fits["right"] <= fits["width"] + 0.5, (width, fits)
             assert fits["overflow"] <= 0, (width, fits)
-    context.close()
-    assert log["console"] == [] and log["external"] == [] and log["failed"] == []
