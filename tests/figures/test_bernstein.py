@@ -5,7 +5,6 @@ degree slider by keys (up to the highest degree), u's slider and handle, the rea
 from __future__ import annotations
 
 import json
-import re
 from fractions import Fraction
 from math import comb
 from pathlib import Path
@@ -81,12 +80,6 @@ def test_the_values_are_numerics_the_exact_ones_and_the_binomial_distributions(n
         assert app.state["values"] == expected and app.state["total"] == app.total
     finally:
         app.close()
-
-
-def test_the_browser_module_uses_the_python_highest_degree():
-    source = (STATIC / "bernstein.js").read_text(encoding="utf-8")
-    assert re.search(r"^const MAX_DEGREE = (\d+);", source, re.M).group(1) == "20"
-    assert module.MAX_DEGREE == 20
 
 
 def test_the_picture_names_each_polynomial_and_speaks_danish():

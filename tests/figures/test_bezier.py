@@ -227,15 +227,6 @@ def test_the_state_publishes_g_as_four_rows_and_the_distance(twin):
     }
 
 
-def test_the_browser_module_uses_the_python_constants():
-    source = (STATIC / "bezier.js").read_text(encoding="utf-8")
-    constants = dict(re.findall(r"^const ([A-Z_]+) = ([\d. /]+);", source, re.M))
-    assert int(constants["ELEVATE_MAX"]) == module.ELEVATE_MAX
-    assert int(constants["DISTANCE_STEPS"]) == module.DISTANCE_STEPS
-    numerator, denominator = constants["TANGENT_SCALE"].split("/")
-    assert float(numerator) / float(denominator) == module.TANGENT_SCALE
-
-
 # ------------------------------------------------------------------------- pictures
 
 

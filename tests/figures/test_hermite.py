@@ -6,7 +6,6 @@ the u slider and handle, the weighted sum, its words in Danish."""
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import numpy as np
@@ -149,14 +148,6 @@ def test_what_the_browser_sends_is_checked_like_what_a_cell_sets(app):
     assert app.angles == (10.5, -20.25) and app.lengths == (3.5, 0.0) and app.u == 0.75
     with pytest.raises(ValueError, match=r"^u must be a number in \[0, 1\]"):
         app.set_state({"u": 1.25})
-
-
-def test_the_browser_module_uses_the_python_limits():
-    source = (STATIC / "hermite.js").read_text(encoding="utf-8")
-    constants = dict(re.findall(r"^const ([A-Z_]+) = ([\d.]+);", source, re.M))
-    assert float(constants["TANGENT_SCALE"]) == module.TANGENT_SCALE
-    assert float(constants["MAX_ANGLE"]) == module.MAX_ANGLE
-    assert float(constants["MAX_LENGTH"]) == module.MAX_LENGTH
 
 
 # ------------------------------------------------------------------------- picture

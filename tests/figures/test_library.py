@@ -9,7 +9,7 @@ import numpy as np
 from ipywidgets.widgets.widget import _remove_buffers
 
 from cubic_curves import palette
-from cubic_curves.figures import NaturalSplineApp
+from cubic_curves.figures import Figure, NaturalSplineApp
 from cubic_curves.figures import library as lib
 from cubic_curves.numeric import HERMITE_MATRIX
 from cubic_curves.numeric._ends import END_CONDITIONS
@@ -47,6 +47,24 @@ def test_no_browser_module_types_a_colour_or_the_hermite_matrix():
             continue
         assert not re.search(r"#[0-9A-Fa-f]{6}\b", text), f"{name} has a colour of its own"
         assert "[2, -2, 1, 1]" not in text.replace(".0", ""), f"{name} copies M"
+
+
+def test_each_apps_shared_numbers_come_to_its_browser_code_from_python():
+    """An app's ranges, scales and option orders (``shared``) are defined in Python once: the
+    browser module that draws the app reads them from constants.js, and spells none of them."""
+    exported = constants()
+    assert exported["STYLE"]["tangent_scale"] == palette.TANGENT_SCALE
+    modules = {n: d.decode() for n, d in lib.static_files().items() if n.endswith(".js")}
+    for name, app in Figure.apps.items():
+        assert exported["APPS"][name]["shared"] == json.loads(json.dumps(app.shared)), name
+        if not app.shared:
+            continue
+        (module,) = [text for text in modules.values() if f'super(root, model, "{name}")' in text]
+        assert f"APPS.{name}.shared" in module, f"{name}'s browser code does not read its shared"
+        for key, value in app.shared.items():
+            if isinstance(value, tuple) and all(isinstance(v, str) for v in value):
+                spelled = ", ".join(json.dumps(v) for v in value)
+                assert f"[{spelled}]" not in module, f"{name}'s browser code copies {key}"
 
 
 def test_the_library_holds_jsxgraph_and_our_modules_but_not_the_entry_points():

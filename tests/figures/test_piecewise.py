@@ -6,7 +6,6 @@ and set by sliders, its tip dragged, the leaving tangent scaled and turned, the 
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import numpy as np
@@ -149,13 +148,6 @@ def test_the_jump_of_q_at_a_joint_is_the_difference_of_its_tangents(points, data
         assert np.array_equal(np.array(figure.g1)[moving], straight[moving])
     finally:
         figure.close()
-
-
-def test_the_browser_module_uses_the_python_constants():
-    source = (STATIC / "piecewise.js").read_text(encoding="utf-8")
-    constants = dict(re.findall(r"^const ([A-Z_]+) = ([\d.e-]+);", source, re.M))
-    assert float(constants["TANGENT_SCALE"]) == module.TANGENT_SCALE
-    assert float(constants["SAME"]) == module.SAME
 
 
 # ------------------------------------------------------------------------- picture

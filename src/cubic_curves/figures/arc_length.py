@@ -153,6 +153,7 @@ class ArcLengthApp(PointsFigure):
     topic = "arc_length"
     strings = STRINGS
     computed = ("length", "equal_t", "equal_length")
+    shared = {"count_range": COUNT_RANGE}
 
     knots = Checked(knot_kind, default_value="uniform").tag(sync=True, state=True)
     count = Checked(dot_count, default_value=16).tag(sync=True, state=True)

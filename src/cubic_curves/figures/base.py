@@ -266,6 +266,9 @@ class Figure(anywidget.AnyWidget):
     topic: ClassVar[str] = ""
     strings: ClassVar[languages.Table] = {}
     computed: ClassVar[tuple[str, ...]] = ()
+    # Numbers and option lists the app's browser code uses as well (ranges, scales, orders):
+    # defined here once, read there from constants.js (``APPS[name].shared``).
+    shared: ClassVar[dict[str, Any]] = {}
     apps: ClassVar[dict[str, type[Figure]]] = {}  # every figure class by its name
 
     _esm = (STATIC / LOADER).read_text(encoding="utf-8")

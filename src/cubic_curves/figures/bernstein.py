@@ -99,6 +99,7 @@ class BernsteinApp(Figure):
     topic = "bernstein"
     strings = STRINGS
     computed = ("values", "total")
+    shared = {"max_degree": MAX_DEGREE}
 
     n = Checked(degree).tag(sync=True, state=True)
     u = Checked(unit).tag(sync=True, state=True)

@@ -265,6 +265,7 @@ class BezierApp(ControlFigure):
     topic = "bezier"
     strings = BEZIER_STRINGS
     computed = ("position", "hull", "derivative", "elevated")
+    shared = {"elevate_max": ELEVATE_MAX}
 
     degree = Checked(degree_value, default_value=3).tag(sync=True, state=True)
     u = Checked(unit, default_value=0.5).tag(sync=True, state=True)
@@ -418,6 +419,7 @@ class BezierAsHermiteApp(ControlFigure):
     topic = "bezier"
     strings = HERMITE_STRINGS
     computed = ("geometry", "distance")
+    shared = {"tangent_scale": TANGENT_SCALE, "distance_steps": DISTANCE_STEPS}
     measured_against: ClassVar[dict[str, str]] = {"distance": "control"}
     """The distance of two equal curves is rounding: the browser's and numpy's differ in it by
     parts of an ulp of the control points, not of the distance itself."""

@@ -15,12 +15,12 @@ import numpy as np
 from .. import numeric
 from ..language import Table
 from ..numeric.knots import KNOT_KINDS
+from ..palette import TANGENT_SCALE
 from .base import Checked, PointsFigure, real
 from .hermite import label_points
 from .knots import knots_of
 
 DEFAULT_POINTS = ((0.0, 0.5), (1.5, 3.0), (3.0, 1.0), (4.5, 3.5), (6.0, 1.5))
-TANGENT_SCALE = 0.5  # arrows are drawn at half their length: long tangents stay on screen
 PARAMETERS = ("tension", "continuity", "bias")
 
 STRINGS: Table = {  # English, Danish (the slides' terms); math symbols stay as they are
@@ -199,6 +199,7 @@ class CatmullRomApp(PointsFigure):
     topic = "catmull_rom"
     strings = STRINGS
     computed = ("tangents", "jumps", "corner")
+    shared = {"parameters": PARAMETERS}
 
     knots = Checked(knot_kind, default_value="uniform").tag(sync=True, state=True)
     tension = Checked(weight, default_value=0.0).tag(sync=True, state=True)

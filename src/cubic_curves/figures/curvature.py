@@ -14,6 +14,7 @@ import traitlets
 
 from .. import numeric
 from ..language import Table
+from ..palette import TANGENT_SCALE
 from .base import ARRAY_JSON, Checked, PointsFigure, option, plane_points, real
 from .bezier import label_points
 
@@ -22,7 +23,6 @@ DEFAULT_HAND_TANGENTS = ((2.0, 2.0), (2.0, 0.0), (2.0, 0.0), (2.0, 0.0), (2.0, -
 TANGENTS = ("natural", "Catmull-Rom", "by hand")
 """The kinds of tangents: C2 (natural spline), C1 from the neighbours, fixed by hand."""
 SCALE_RANGE = (-1.0, 1.0)  # the comb length slider's range, the limits of ``scale``
-TANGENT_SCALE = 0.5  # arrows at half their length, as in every curve panel
 JUMPS = ("Q'", "Q''", "curvature")
 """What `CurvatureApp.jumps` measures at the joints, by name."""
 
@@ -147,6 +147,7 @@ class CurvatureApp(PointsFigure):
     topic = "curvature"
     strings = STRINGS
     computed = ("tangent_vectors", "curvature", "jumps")
+    shared = {"tangents": TANGENTS, "scale_range": SCALE_RANGE, "jumps": JUMPS}
 
     hand_tangents = Checked(plane_points).tag(sync=True, state=True, **ARRAY_JSON)
     tangents = Checked(tangent_kind, default_value="natural").tag(sync=True, state=True)

@@ -165,6 +165,7 @@ class ExportApp(PointsFigure):
     topic = "export"
     strings = STRINGS
     computed = ("segments", "path_data")
+    shared = {"ends": ENDS, "max_digits": MAX_DIGITS}
 
     ends = Checked(end_kind, default_value="natural").tag(sync=True, state=True)
     knots = Checked(knot_kind, default_value="uniform").tag(sync=True, state=True)

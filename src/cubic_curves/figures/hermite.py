@@ -14,11 +14,11 @@ import numpy as np
 from .. import numeric
 from ..language import Table
 from ..numeric._validate import as_real_array
+from ..palette import TANGENT_SCALE
 from .base import Checked, PointsFigure, drawn_area, plane_points, real, unit
 
 DEFAULT_POINTS = ((0.0, 0.0), (4.0, 0.0))
 LIMITS = (-2.0, 6.0, -3.5, 3.5)  # the drawn area, at least (the old app's)
-TANGENT_SCALE = 0.5  # arrows are drawn at half their length: long tangents stay on screen
 MAX_ANGLE = 180.0  # degrees: an angle is in [-180, 180]
 MAX_LENGTH = 12.0  # the longest tangent, as the old app's slider
 TIP_MARGIN = 0.5  # around an arrow's tip in the drawn area: it can be grabbed
@@ -193,6 +193,7 @@ class HermiteSegmentApp(PointsFigure):
     topic = "hermite"
     strings = STRINGS
     computed = ("tangents", "position", "weights")
+    shared = {"max_angle": MAX_ANGLE, "max_length": MAX_LENGTH}
 
     angles = Checked(angle_pair).tag(sync=True, state=True)
     lengths = Checked(length_pair).tag(sync=True, state=True)

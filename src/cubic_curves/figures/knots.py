@@ -149,6 +149,7 @@ class KnotsApp(PointsFigure):
     topic = "knots"
     strings = STRINGS
     computed = ("knots",)
+    shared = {"steps_per_segment": STEPS_PER_SEGMENT}
 
     steps = Checked(flag, default_value=False).tag(sync=True, state=True)
 

@@ -82,6 +82,7 @@ def browser_style() -> dict:
         "ticks": TICKS,
         "tick_steps": list(STEPS),
         "samples_per_segment": SAMPLES_PER_SEGMENT,
+        "tangent_scale": palette.TANGENT_SCALE,
     }
 
 
@@ -104,6 +105,7 @@ def apps() -> dict:
             "traits": list(app.class_traits(state=True)),
             "computed": list(app.computed),
             "strings": words(app.strings),
+            "shared": json.loads(json.dumps(app.shared)),  # tuples as lists
         }
         for name, app in Figure.apps.items()
     }

@@ -16,11 +16,11 @@ import traitlets
 from .. import numeric
 from ..language import Table
 from ..numeric._validate import as_real_array
+from ..palette import TANGENT_SCALE
 from .base import ARRAY_JSON, Checked, PointsFigure, drawn_area, flag, plane_points, real
-from .hermite import label_points, polar_tangents
+from .hermite import MAX_ANGLE, MAX_LENGTH, label_points, polar_tangents
 
 DEFAULT_POINTS = ((0.0, 0.0), (1.5, 3.0), (3.0, 1.0), (4.5, 3.5), (6.0, 1.5))
-TANGENT_SCALE = 0.5  # arrows are drawn at half their length: long tangents stay on screen
 
 STRINGS: Table = {  # English, Danish (the slides' terms); math symbols stay as they are
     "title": ("Natural spline", "Naturlig spline"),
@@ -195,8 +195,6 @@ class NaturalSplineApp(PointsFigure):
 ENDS = ("natural", "clamped", "not-a-knot", "second-derivative", "closed")
 """The end conditions side by side, one panel each, in this order."""
 END_LIMITS = (-1.5, 7.5, -2.0, 5.5)  # the drawn area, at least (the old app's)
-MAX_ANGLE = 180.0  # degrees: a clamped tangent's angle is in [-180, 180]
-MAX_LENGTH = 12.0  # the longest clamped tangent, as the old app's slider
 MAX_SECOND_DERIVATIVE = 40.0  # each component of a given Q'' at an end, in [-40, 40]
 SECOND_DERIVATIVE_SCALE = 0.1  # Q'' at the ends is drawn at a tenth of its length
 
@@ -348,6 +346,13 @@ class EndConditionsApp(PointsFigure):
     topic = "natural"
     strings = END_STRINGS
     computed = ("tangents", "notes")
+    shared = {
+        "ends": ENDS,
+        "max_angle": MAX_ANGLE,
+        "max_length": MAX_LENGTH,
+        "max_second_derivative": MAX_SECOND_DERIVATIVE,
+        "second_derivative_scale": SECOND_DERIVATIVE_SCALE,
+    }
 
     start = Checked(polar_tangent).tag(sync=True, state=True)
     end = Checked(polar_tangent).tag(sync=True, state=True)

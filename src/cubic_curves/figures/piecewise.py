@@ -16,13 +16,13 @@ import traitlets
 
 from .. import numeric
 from ..language import Table
+from ..palette import TANGENT_SCALE
 from .base import ARRAY_JSON, Checked, PointsFigure, plane_points
 from .hermite import area_with_tips, label_points
 
 DEFAULT_POINTS = ((0.0, 0.0), (2.0, 3.0), (4.0, 1.0), (6.0, 3.0))
 DEFAULT_TANGENTS = ((2.0, 2.0), (2.0, 0.0), (2.0, 0.0), (2.0, 2.0))
 LIMITS = (-1.0, 7.0, -1.5, 4.5)  # the drawn area, at least (the old app's)
-TANGENT_SCALE = 0.5  # arrows are drawn at half their length
 SAME = 1e-9  # relative: a jump or a turn this small (against the curve's size) is none
 
 STRINGS: Table = {  # English, Danish (the slides' terms); math symbols stay as they are
@@ -147,6 +147,7 @@ class PiecewiseHermiteApp(PointsFigure):
     topic = "piecewise"
     strings = STRINGS
     computed = ("jumps", "c1", "g1")
+    shared = {"same": SAME}
     # A C1 joint's jump is rounding only: the site's test measures it against the tangents.
     measured_against: ClassVar[dict[str, str]] = {"jumps": "tangents"}
 

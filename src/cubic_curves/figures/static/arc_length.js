@@ -2,13 +2,13 @@
 // of t and dots at equal lengths along it, the speed |Q'(t)| and the length s(t) against t with
 // both sets of dots on them, and the curve's total length.
 
-import { STYLE } from "./constants.js";
+import { APPS, KNOT_KINDS, STYLE } from "./constants.js";
 import { Dots, Joints, MovablePoints, PointsFigure, fitted, line, mountable, splinePath } from "./figure.js";
 import { usableKnots } from "./export.js";
 import { ArcLength, derivativeSamples, naturalSpline } from "./math.js";
 
-const KNOTS = ["uniform", "chord", "centripetal"]; // the values of the trait `knots`, as in Python
-const COUNT_RANGE = { min: 2, max: 60 }; // ArcLengthApp's COUNT_RANGE: the trait `count`
+const [MIN_COUNT, MAX_COUNT] = APPS.ArcLengthApp.shared.count_range; // the trait `count`
+const COUNT_RANGE = { min: MIN_COUNT, max: MAX_COUNT };
 const SAMPLES = 32; // per segment, for the speed and the length against t
 const DOT = STYLE.marker_size * 0.6; // a dot's diameter in pixels (knots' dots, notebook 08)
 const RING = DOT + 10; // the rings around the dots at equal lengths, 2.5 px wide
@@ -65,7 +65,7 @@ class ArcLengthFigure extends PointsFigure {
     super(root, model, "ArcLengthApp");
     const palette = STYLE.palette;
     this.pointControls();
-    this.knots = this.choice(this.text("knots"), KNOTS.map((kind) => [kind, this.text(kind)]), (knots) => this.change({ knots }));
+    this.knots = this.choice(this.text("knots"), KNOT_KINDS.map((kind) => [kind, this.text(kind)]), (knots) => this.change({ knots }));
     this.counter = this.integerSlider(this.text("count"), COUNT_RANGE, (count) => this.change({ count }));
 
     const limits = this.state.limits;

@@ -1,11 +1,11 @@
 // The Bernstein polynomials, live (cubic_curves.figures.bernstein): J_{n,0} … J_{n,n} on [0, 1],
 // their values at u as dots, their sum dotted (1 for every u), the degree and u on sliders.
 
-import { STYLE } from "./constants.js";
+import { APPS, STYLE } from "./constants.js";
 import { Figure, Functions, MovablePoints, line, mountable } from "./figure.js";
 import { bernstein } from "./math.js";
 
-const MAX_DEGREE = 20; // as the Python app's check
+const { max_degree: MAX_DEGREE } = APPS.BernsteinApp.shared;
 const SAMPLES = 201; // as plotting's basis figures
 const FRAME = [-0.02, 1.02, -0.05, 1.15]; // as plotting's basis figure of [0, 1] values summing to 1
 const SUBSCRIPT = "₀₁₂₃₄₅₆₇₈₉";

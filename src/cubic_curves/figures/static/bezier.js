@@ -3,13 +3,13 @@
 // with its degree elevated; BezierAsHermiteApp, a cubic curve with its Hermite twin dashed on
 // top. ControlFigure (control points that move) and bezierPath serve de_casteljau.js too.
 
-import { STYLE } from "./constants.js";
+import { APPS, STYLE } from "./constants.js";
 import { Dots, Label, Marker, MovablePoints, PointsFigure, arrows, line, mountable, splinePath } from "./figure.js";
 import { HermiteSpline, bezier, bezierDerivative, bezierToHermite, convexHull, elevateBezier } from "./math.js";
 
-const ELEVATE_MAX = 30; // as the Python app's ELEVATE_MAX: the slider's end
-const TANGENT_SCALE = 1 / 3; // as BezierAsHermiteApp: the arrow at B0 ends at B1
-const DISTANCE_STEPS = 100; // as BezierAsHermiteApp.distance: the curves compared at u = k / 100
+const { elevate_max: ELEVATE_MAX } = APPS.BezierApp.shared; // the slider's end
+// The twin's arrows at a third (the one at B0 ends at B1); the curves compared at u = k / 100.
+const { tangent_scale: TANGENT_SCALE, distance_steps: DISTANCE_STEPS } = APPS.BezierAsHermiteApp.shared;
 const PIXELS_PER_PIECE = 3; // a drawn curve is straight over at most this many pixels (splinePath's)
 const POINT = 96 / 72; // CSS pixels per typographic point (pt), matplotlib's unit of line widths
 // As plotting's Bézier figures: the curve a point thicker than other lines, the control polygon a

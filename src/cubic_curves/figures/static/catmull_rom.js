@@ -2,13 +2,13 @@
 // tangents (two at a corner) and the natural spline dashed through the same points, the knots,
 // tension, continuity and bias, and Q''(t) of each across the joints with its largest jump.
 
-import { KNOT_KINDS, STYLE } from "./constants.js";
+import { APPS, KNOT_KINDS, STYLE } from "./constants.js";
 import { Derivative, MovablePoints, PointsFigure, arrows, line, mountable, splinePath } from "./figure.js";
 import { knotsOf } from "./knots.js";
 import { HermiteSpline, jointJumps, kochanekBartelsTangents, naturalSpline, resolveKnots } from "./math.js";
 
-const TANGENT_SCALE = 0.5; // as the Python app: arrows at half their length
-const PARAMETERS = ["tension", "continuity", "bias"]; // the Python traits, in order
+const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
+const { parameters: PARAMETERS } = APPS.CatmullRomApp.shared; // the Python traits, in order
 const WEIGHT = { min: -1, max: 1, step: 0.05, digits: 2 }; // each of T, C, B in [−1, 1]
 
 /** The knots asked for, or uniform ones where they do not exist (as the Python app's usable_knots). */
@@ -41,7 +41,7 @@ class CatmullRom extends PointsFigure {
     this.curvePanel = this.panel({ title: "", limits: this.state.limits, equal: true, x: this.text("x"), y: this.text("y") });
     this.naturalCurve = line(this.curvePanel, palette.comparison, { dash: true, layer: 4 });
     this.curve = line(this.curvePanel, palette.curve, { layer: 3 });
-    this.leavingArrows = arrows(this.curvePanel, palette.tangent);
+    this.leavingArrows = arrows(this.curvePanel, palette.tangent, { names: (i) => `${this.name(i)}'` });
     this.arrivingArrows = arrows(this.curvePanel, palette.tangent);
     this.movable = new MovablePoints(this.curvePanel, {
       names: (i) => this.name(i),

@@ -2,18 +2,17 @@
 // along the normal, scale · κ long, their tips joined), the tangents natural, Catmull-Rom or
 // chosen by hand, and Q'(t), Q''(t), κ(t) across the joints with the largest jump at a joint.
 
-import { STYLE } from "./constants.js";
+import { APPS, STYLE } from "./constants.js";
 import { Derivative, Joints, MovablePoints, PointsFigure, arrows, fitted, line, mountable, splinePath } from "./figure.js";
 import { HermiteSpline, catmullRomTangents, curvature, curvatureComb, derivativeSamples, jointJumps, naturalTangents, nextDown } from "./math.js";
 
-const TANGENT_SCALE = 0.5; // as the Python app: arrows at half their length
-const TANGENTS = ["natural", "Catmull-Rom", "by hand"]; // the values of the trait `tangents`
-const SCALE_RANGE = { min: -1, max: 1, step: 0.05, digits: 2 }; // the trait scale's limits
-const SAMPLES = 64; // per segment, for the comb's tips and κ(t), as plotting's
+const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
+const { tangents: TANGENTS, scale_range: SCALES, jumps: JUMPS } = APPS.CurvatureApp.shared;
+const SCALE_RANGE = { min: SCALES[0], max: SCALES[1], step: 0.05, digits: 2 }; // the trait scale's limits
+const SAMPLES = STYLE.samples_per_segment; // per segment, for the comb's tips and κ(t), as plotting's
 const TEETH_EVERY = 4; // a tooth at every 4th sample: 16 per segment, as plotting's comb
 const MOST_SAMPLES = 6000; // fewer per segment on long curves, so that a frame stays short
 const CURVATURE = STYLE.palette["second derivative"]; // κ N is the part of Q'' across the curve
-const JUMPS = ["Q'", "Q''", "curvature"]; // the names of the app's jumps, as in Python
 
 const norm = (vector) => Math.hypot(...vector);
 
@@ -38,7 +37,7 @@ class Curvature extends PointsFigure {
     this.teeth = line(this.curvePanel, CURVATURE, { width: 1.5, layer: 2 });
     this.tips = line(this.curvePanel, CURVATURE, { width: STYLE.line_width - 2, layer: 2 });
     this.curve = line(this.curvePanel, palette.curve, { layer: 3 });
-    this.arrows = arrows(this.curvePanel, palette.tangent);
+    this.arrows = arrows(this.curvePanel, palette.tangent, { names: (i) => `${this.name(i)}'` });
     this.movable = new MovablePoints(this.curvePanel, {
       names: (i) => this.name(i),
       onMove: (index, position, final) => this.move(index, position, final),

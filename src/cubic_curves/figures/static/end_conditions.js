@@ -2,25 +2,19 @@
 // of points in five panels (natural, clamped, not-a-knot, given second derivatives, closed),
 // each with its curve, tangents and a note of what its ends promise. natural.js re-exports it.
 
-import { STYLE } from "./constants.js";
-import { MovablePoints, PointsFigure, SharedPoints, arrows, clamp, line, mountable, splinePath } from "./figure.js";
+import { APPS, STYLE } from "./constants.js";
+import { MovablePoints, PointsFigure, SharedPoints, arrows, clamp, line, mountable, polar, splinePath, tangentFromTip } from "./figure.js";
 import { jointJumps, naturalTangents, splineThrough } from "./math.js";
 
-// As the Python app (figures/natural.py): the panels in order, the arrows' scales, the ranges.
-const ENDS = ["natural", "clamped", "not-a-knot", "second-derivative", "closed"];
-const TANGENT_SCALE = 0.5; // tangents at half their length
-const SECOND_DERIVATIVE_SCALE = 0.1; // Q'' at the ends at a tenth of its length
-const MAX_ANGLE = 180; // degrees
-const MAX_LENGTH = 12; // the longest clamped tangent: a dragged tip stops there
-const MAX_SECOND_DERIVATIVE = 40; // each component of a given Q''
-
-/** P0' and Pn' from (angle in degrees, length) each, as the Python app's polar_tangents. */
-function polar(ends) {
-  return ends.map(([angle, length]) => {
-    const radians = angle * (Math.PI / 180);
-    return [length * Math.cos(radians), length * Math.sin(radians)];
-  });
-}
+// From the Python app (figures/natural.py): the panels in order, the arrows' scales, the ranges.
+const {
+  ends: ENDS,
+  second_derivative_scale: SECOND_DERIVATIVE_SCALE, // Q'' at the ends at a tenth of its length
+  max_angle: MAX_ANGLE, // degrees
+  max_length: MAX_LENGTH, // the longest clamped tangent: a dragged tip stops there
+  max_second_derivative: MAX_SECOND_DERIVATIVE, // each component of a given Q''
+} = APPS.EndConditionsApp.shared;
+const TANGENT_SCALE = STYLE.tangent_scale; // tangents at half their length
 
 function tipsOf(starts, vectors, scale) {
   return starts.map((p, i) => [p[0] + scale * vectors[i][0], p[1] + scale * vectors[i][1]]);
@@ -47,7 +41,7 @@ class EndConditions extends PointsFigure {
       this.views[ends] = {
         panel,
         curve: line(panel, palette.curve, { layer: 3 }),
-        arrows: arrows(panel, palette.tangent),
+        arrows: arrows(panel, palette.tangent, { names: (i) => `${this.name(i)}'` }),
         note: this.readout("", { panel }),
       };
     }
@@ -144,12 +138,8 @@ class EndConditions extends PointsFigure {
   /** A clamped tangent's tip moved: the tangent is twice the arrow (at most MAX_LENGTH long). */
   moveTangentTip(end, position, final) {
     const point = this.state.points[end === 0 ? 0 : this.state.points.length - 1];
-    const [x, y] = clamp(position, this.state.limits);
-    const [dx, dy] = [(x - point[0]) / TANGENT_SCALE, (y - point[1]) / TANGENT_SCALE];
-    const length = Math.min(Math.hypot(dx, dy), MAX_LENGTH);
-    const change = { length };
-    if (length > 0) change.angle = Math.min(Math.max((Math.atan2(dy, dx) * 180) / Math.PI, -MAX_ANGLE), MAX_ANGLE);
-    this.setTangent(end, change, final);
+    const tip = clamp(position, this.state.limits);
+    this.setTangent(end, tangentFromTip(point, tip, TANGENT_SCALE, MAX_LENGTH, MAX_ANGLE), final);
   }
 
   /** A given Q'''s tip moved: Q'' is ten times the arrow, each component within its range. */
@@ -170,7 +160,7 @@ class EndConditions extends PointsFigure {
   redraw() {
     this.drawing = true;
     const { points, point, start, end, end_second_derivatives: second } = this.state;
-    this.endTangents = polar([start, end]);
+    this.endTangents = polar([start, end]); // P0', Pn'
     const given = { clamped: { endTangents: this.endTangents }, "second-derivative": { endSecondDerivatives: second } };
     this.tangents = {};
     const splines = {};

@@ -2,13 +2,11 @@
 // path is made of — each segment's control points, the spline sampled by its evaluator (dashed),
 // and the SVG path data numeric writes, shown below and drawn by the browser's own SVG renderer.
 
-import { STYLE } from "./constants.js";
+import { APPS, KNOT_KINDS, STYLE } from "./constants.js";
 import { Dots, MovablePoints, PointsFigure, line, mountable, splinePath } from "./figure.js";
 import { bezierSegments, naturalSpline, resolveKnots, svgPath } from "./math.js";
 
-const ENDS = ["natural", "closed"]; // the values of the trait `ends`, as in Python
-const KNOTS = ["uniform", "chord", "centripetal"]; // and of `knots`
-const MAX_DIGITS = 6; // ExportApp's MAX_DIGITS: the trait `digits` is 0 … 6
+const { ends: ENDS, max_digits: MAX_DIGITS } = APPS.ExportApp.shared; // the traits' values and range
 const SVG = "http://www.w3.org/2000/svg";
 const PATH_WIDTH = STYLE.line_width * 1.6; // as the picture's Path patch: 2 points wider than a curve
 const SQUARE = STYLE.marker_size * 0.75; // a control point's square, in pixels (hollow: 3 px of rim)
@@ -63,7 +61,7 @@ class Export extends PointsFigure {
     const palette = STYLE.palette;
     this.pointControls();
     this.ends = this.choice(this.text("ends"), ENDS.map((kind) => [kind, this.text(kind)]), (ends) => this.change({ ends }));
-    this.knots = this.choice(this.text("knots"), KNOTS.map((kind) => [kind, this.text(kind)]), (knots) => this.change({ knots }));
+    this.knots = this.choice(this.text("knots"), KNOT_KINDS.map((kind) => [kind, this.text(kind)]), (knots) => this.change({ knots }));
     this.digits = this.integerSlider(this.text("digits"), { min: 0, max: MAX_DIGITS }, (digits) => this.change({ digits }));
 
     const limits = this.state.limits;

@@ -1,26 +1,17 @@
 // One Hermite segment, live (cubic_curves.figures.hermite): the segment from P0 to P1 with its
 // tangents P0', P1' and the point Q(u); the four basis functions (the entries of U M) at u.
 
-import { STYLE } from "./constants.js";
-import { Figure, Functions, Marker, MovablePoints, arrows, clamp, line, mountable, splinePath } from "./figure.js";
+import { APPS, STYLE } from "./constants.js";
+import { Figure, Functions, Marker, MovablePoints, arrows, clamp, line, mountable, polar, splinePath, tangentFromTip } from "./figure.js";
 import { HermiteSpline } from "./math.js";
 
-const TANGENT_SCALE = 0.5; // as the Python app: arrows at half their length
-const MAX_ANGLE = 180; // degrees, as the Python app's check
-const MAX_LENGTH = 12; // as the Python app's check: a dragged tip stops there
+const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
+const { max_angle: MAX_ANGLE, max_length: MAX_LENGTH } = APPS.HermiteSegmentApp.shared; // degrees; a tip stops there
 const BASIS_SAMPLES = 201; // as plotting's basis figures
 // U M itself: the segment of the unit "points" and "tangents" of 4-D (as plotting's
 // hermite_basis_functions asks numeric), so M is never written out here.
 const IDENTITY = [0, 1, 2, 3].map((k) => [0, 1, 2, 3].map((j) => (j === k ? 1 : 0)));
 const BASIS = new HermiteSpline(IDENTITY.slice(0, 2), IDENTITY.slice(2));
-
-/** P0' and P1' from their angles (degrees) and lengths, as the Python app's polar_tangents. */
-function polar(angles, lengths) {
-  return angles.map((angle, i) => {
-    const radians = angle * (Math.PI / 180);
-    return [lengths[i] * Math.cos(radians), lengths[i] * Math.sin(radians)];
-  });
-}
 
 class HermiteSegment extends Figure {
   constructor(root, model) {
@@ -126,12 +117,8 @@ class HermiteSegment extends Figure {
   /** A tangent's tip moved: the tangent is twice the arrow (at most MAX_LENGTH long). */
   moveTip(end, position, final) {
     const point = this.state.points[end];
-    const [x, y] = clamp(position, this.state.limits);
-    const [dx, dy] = [(x - point[0]) / TANGENT_SCALE, (y - point[1]) / TANGENT_SCALE];
-    const length = Math.min(Math.hypot(dx, dy), MAX_LENGTH);
-    const change = { length };
-    if (length > 0) change.angle = Math.min(Math.max((Math.atan2(dy, dx) * 180) / Math.PI, -MAX_ANGLE), MAX_ANGLE);
-    this.setTangent(end, change, final);
+    const tip = clamp(position, this.state.limits);
+    this.setTangent(end, tangentFromTip(point, tip, TANGENT_SCALE, MAX_LENGTH, MAX_ANGLE), final);
   }
 
   setU(u, final = false) {
@@ -154,7 +141,7 @@ class HermiteSegment extends Figure {
   redraw() {
     this.drawing = true;
     const { points, angles, lengths, u } = this.state;
-    this.tangents = polar(angles, lengths);
+    this.tangents = polar(angles.map((angle, i) => [angle, lengths[i]])); // P0', P1'
     const spline = new HermiteSpline(points, this.tangents);
     this.curve.set(...splinePath(spline, this.curvePanel.pixel));
     const tips = points.map((p, i) => [p[0] + TANGENT_SCALE * this.tangents[i][0], p[1] + TANGENT_SCALE * this.tangents[i][1]]);

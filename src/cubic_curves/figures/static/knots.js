@@ -2,11 +2,11 @@
 // uniform, chord and centripetal knots side by side, each panel noting its knots, and dots at
 // equal steps of t; no curve where two consecutive points coincide (those knots do not exist).
 
-import { KNOT_KINDS, STYLE } from "./constants.js";
+import { APPS, KNOT_KINDS, STYLE } from "./constants.js";
 import { Dots, PointsFigure, SharedPoints, line, mountable, splinePath } from "./figure.js";
 import { naturalSpline, resolveKnots } from "./math.js";
 
-const STEPS_PER_SEGMENT = 6; // as the Python app: dots at equal steps of t, per segment
+const { steps_per_segment: STEPS_PER_SEGMENT } = APPS.KnotsApp.shared; // dots at equal steps of t
 const DOT = STYLE.marker_size * 0.6; // a dot's diameter in pixels, and its white rim around it
 
 /**

@@ -5,7 +5,7 @@ import { STYLE } from "./constants.js";
 import { Joints, MovablePoints, PointsFigure, arrows, line, mountable, splinePath } from "./figure.js";
 import { HermiteSpline, derivativeSamples, naturalTangents } from "./math.js";
 
-const TANGENT_SCALE = 0.5; // as the Python app: arrows at half their length
+const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
 const COMPONENT_DASH = [false, true]; // x'' solid, y'' dashed, as matplotlib's figure
 
 class NaturalSpline extends PointsFigure {
@@ -22,7 +22,7 @@ class NaturalSpline extends PointsFigure {
     this.curvePanel = this.panel({ title: this.text("curve panel"), limits, equal: true, x: this.text("x"), y: this.text("y") });
     this.handCurve = line(this.curvePanel, palette.comparison, { dash: true, layer: 4 });
     this.curve = line(this.curvePanel, palette.curve, { layer: 3 });
-    this.arrows = arrows(this.curvePanel, palette.tangent);
+    this.arrows = arrows(this.curvePanel, palette.tangent, { names: (i) => `${this.name(i)}'` });
     this.movable = new MovablePoints(this.curvePanel, {
       names: (i) => this.name(i),
       onMove: (index, position, final) => this.move(index, position, final),

@@ -15,6 +15,7 @@ const STILL = { fixed: true, highlight: false, needsRegularUpdate: false };
 const PIXELS_PER_PIECE = 3; // a drawn curve is straight over at most this many pixels
 const MIN_JOINT_SPACING = 6; // pixels between dotted joints (closer, they are a grey wash)
 const MIN_TICK_SPACING = 36; // pixels between ticks at the knots (closer, labels overlap)
+export const NAMED = 26; // at most this many points or arrows carry their names (more: a smear)
 const SCREEN = 1e6; // pixels: a point farther off the board than this is left out of a path
 
 /** Ticks like matplotlib's MaxNLocator(TICKS, steps 1, 2, 5, 10): a nice step for a range. */
@@ -347,11 +348,15 @@ export function line(panel, colour, options = {}) {
  * however many arrows, so 1000 tangents cost what one does. `set(starts, ends)`.
  */
 export class Arrows extends Line {
-  constructor(panel, colour) {
+  /** `names(i)`, if given, writes each arrow's name at its tip (P0', P1', … as the points'). */
+  constructor(panel, colour, { names = null } = {}) {
     super(panel, colour, { width: STYLE.line_width * 0.6, layer: 6, fill: true });
+    this.names = names;
+    this.labels = []; // a pool: a new count of arrows reuses them
   }
 
   set(starts, ends) {
+    if (this.names) this.label(starts, ends);
     const panel = this.panel;
     const head = 3.2 * panel.scale * STYLE.line_width * panel.pixel;
     const xs = [];
@@ -369,10 +374,32 @@ export class Arrows extends Line {
     });
     super.set(xs, ys);
   }
+
+  /** Each arrow's name beside its tip, as a point's beside it; none when there are too many. */
+  label(starts, ends) {
+    const panel = this.panel;
+    const named = ends.length <= NAMED;
+    const count = named ? ends.length : 0;
+    while (this.labels.length < count) {
+      const text = panel.board.create("text", [0, 0, ""], textStyle(() => panel.scale * STYLE.font_size, { offset: [8, 10], layer: 9 }));
+      text.rendNode?.setAttribute("aria-hidden", "true"); // the points' own names are spoken
+      this.labels.push(text);
+    }
+    this.labels.forEach((text, i) => {
+      const visible = i < count && (ends[i][0] !== starts[i][0] || ends[i][1] !== starts[i][1]);
+      if (visible) {
+        const name = this.names(i);
+        if (text.plaintext !== name) text.setText(name);
+        if (text.X() !== ends[i][0] || text.Y() !== ends[i][1]) text.setCoords(ends[i][0], ends[i][1]);
+      }
+      if (text.visProp.visible !== visible) text.setAttribute({ visible });
+      panel.touch(text);
+    });
+  }
 }
 
-export function arrows(panel, colour) {
-  return new Arrows(panel, colour);
+export function arrows(panel, colour, options = {}) {
+  return new Arrows(panel, colour, options);
 }
 
 /** A dot that is not moved by hand, e.g. Q(u) on its curve: `place([x, y])`, `show(visible)`. */

@@ -2,12 +2,12 @@
 // by hand, an interior point's leaving tangent scaled or turned (G1 but not C1, or only C0),
 // Q'(t) and Q''(t) across the joints, and which continuity each joint keeps.
 
-import { STYLE } from "./constants.js";
+import { APPS, STYLE } from "./constants.js";
 import { Figure, Joints, MovablePoints, arrows, clamp, line, mountable, splinePath } from "./figure.js";
 import { HermiteSpline, derivativeSamples, jointJumps } from "./math.js";
 
-const TANGENT_SCALE = 0.5; // as the Python app: arrows at half their length
-const SAME = 1e-9; // as the Python app: a jump or a turn this small is none
+const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
+const { same: SAME } = APPS.PiecewiseHermiteApp.shared; // a jump or a turn this small is none
 const MAX_LENGTH = 8; // the length slider's range, at least (as the old app's)
 const COMPONENT_DASH = [false, true]; // x solid, y dashed, as matplotlib's figure
 const SAMPLES = { 1: 32, 2: 2 }; // per segment: Q' is quadratic, Q'' linear (its ends draw it)

@@ -4,9 +4,8 @@
 import JXG from "./vendor/jsxgraphcore.mjs";
 import { STYLE } from "./constants.js";
 import { suppressed } from "./dom.js";
-import { textStyle } from "./panel.js";
+import { NAMED, textStyle } from "./panel.js";
 
-const NAMED = 26; // at most this many points carry their names on the board (more: a smear)
 const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 
 /**
@@ -152,4 +151,23 @@ export class SharedPoints {
 /** A point clamped into the limits [xmin, xmax, ymin, ymax]. */
 export function clamp([x, y], [xmin, xmax, ymin, ymax]) {
   return [Math.min(Math.max(x, xmin), xmax), Math.min(Math.max(y, ymin), ymax)];
+}
+
+/** Tangent vectors from (angle in degrees, length) pairs, as the Python apps' polar_tangents. */
+export function polar(pairs) {
+  return pairs.map(([angle, length]) => {
+    const radians = angle * (Math.PI / 180);
+    return [length * Math.cos(radians), length * Math.sin(radians)];
+  });
+}
+
+/** The tangent whose arrow, drawn from `point` at `scale` of its length, ends at `tip`, as
+ * {length, angle}: at most `maxLength` long, its angle (degrees) within ±`maxAngle`. A tangent
+ * of length 0 has no direction: it keeps its angle (none is given). */
+export function tangentFromTip(point, tip, scale, maxLength, maxAngle) {
+  const [dx, dy] = [(tip[0] - point[0]) / scale, (tip[1] - point[1]) / scale];
+  const length = Math.min(Math.hypot(dx, dy), maxLength);
+  const change = { length };
+  if (length > 0) change.angle = Math.min(Math.max((Math.atan2(dy, dx) * 180) / Math.PI, -maxAngle), maxAngle);
+  return change;
 }
