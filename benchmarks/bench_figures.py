@@ -58,10 +58,10 @@ import nbformat
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT))  # the project: tests.support.servers
 sys.path.insert(0, str(ROOT / "docs" / "hooks"))
 
-from _servers import chromium, free_port, running  # noqa: E402
+from tests.support.servers import chromium, free_port, running  # noqa: E402
 
 SIZES = (10, 100, 1000)
 STEPS = 30  # measured events per kind

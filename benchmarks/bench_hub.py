@@ -42,8 +42,7 @@ import psutil
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "hub"))
-sys.path.insert(0, str(HERE.parent / "tests"))
-from _servers import chromium  # noqa: E402
+sys.path.insert(0, str(HERE.parent))  # the project: tests.support.servers
 from classroom import (  # noqa: E402
     FIGURE,
     NOTEBOOK_03,
@@ -55,6 +54,8 @@ from classroom import (  # noqa: E402
     course_repo,
     shows_figure,
 )
+
+from tests.support.servers import chromium  # noqa: E402
 
 CLASSES = (5, 10, 20)
 IN_BROWSER = 2  # students per class in Chromium; the others over HTTP

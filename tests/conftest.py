@@ -5,16 +5,12 @@ matplotlib draws without a screen (Agg), chosen here once, before any test modul
 
 import os
 import sys
-from pathlib import Path
 
 import matplotlib
 import pytest
 from hypothesis import settings
 
 matplotlib.use("Agg")
-
-# The browser tests share tests/_servers.py; make it importable from every test module.
-sys.path.insert(0, str(Path(__file__).parent))
 
 settings.register_profile("default", deadline=None, max_examples=60)
 settings.register_profile("thorough", deadline=None, max_examples=1000)
@@ -35,7 +31,7 @@ def _close_figures():
 @pytest.fixture(scope="session")
 def served(site):
     """The built site (test_site.py's `site`) on a local server, and a browser: (base, browser)."""
-    from _servers import chromium, free_port, running
+    from tests.support.servers import chromium, free_port, running
 
     port = free_port()
     base = f"http://127.0.0.1:{port}/"
@@ -52,11 +48,10 @@ def every_page(site, served) -> dict[str, dict]:
     narrowed to a phone's 390 px, its layout (test_site_phone) and its figures' boxes again.
     Path -> "report", "log", "axe" (serious), "figure_axe" (any inside a figure), "figures",
     "phone"."""
-    from test_site import PAGE_REPORT, pages, url_of, visit
-    from test_site_a11y import axe_violations, inside_figures, serious
-    from test_site_phone import LAYOUT
-
     from tests.figures.pages import figure_fits, figures_moved
+    from tests.test_site import PAGE_REPORT, pages, url_of, visit
+    from tests.test_site_a11y import axe_violations, inside_figures, serious
+    from tests.test_site_phone import LAYOUT
 
     base, browser = served
     visited = {}

@@ -27,7 +27,6 @@ import pytest
 from playwright.sync_api import Error as PlaywrightError
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "hub"))
-from _servers import chromium  # noqa: E402
 from classroom import (  # noqa: E402
     NOTEBOOK_03,
     TARGET,
@@ -39,6 +38,8 @@ from classroom import (  # noqa: E402
     git,
     running_hub,
 )
+
+from tests.support.servers import chromium  # noqa: E402
 
 pytestmark = [pytest.mark.browser, pytest.mark.xdist_group("hub")]
 

@@ -17,11 +17,11 @@ import time
 from urllib.parse import urlsplit
 
 import pytest
-from _servers import chromium
 
 from cubic_curves.figures import Figure
 from tests.figures.pages import drag
 from tests.support.lab import ERRORS, RUN_ALL, lab  # noqa: F401 - the JupyterLab fixture
+from tests.support.servers import chromium
 
 pytestmark = pytest.mark.browser
 

@@ -14,9 +14,10 @@ from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
-import test_site
-from _servers import free_port, running
-from test_site import SETTLED, external, pages, url_of
+
+from tests import test_site
+from tests.support.servers import free_port, running
+from tests.test_site import SETTLED, external, pages, url_of
 
 # test_site.py's fixtures: the session's one build (`served` and `every_page` are conftest's).
 built, site = test_site.built, test_site.site
@@ -82,14 +83,19 @@ def inside_figures(page, violations: list[dict]) -> list[str]:
     return [f"{rule}: {target}" for (rule, target), yes in zip(found, inside, strict=True) if yes]
 
 
-def audit(page, base: str, paths: list[str]) -> dict[str, list[str]]:
-    """`serious_violations` of each page, opened and settled in turn (pages with none left out)."""
+def audit(page, base: str, paths: list[str], widths: tuple[int, ...]) -> dict[str, list[str]]:
+    """`serious_violations` of each page, opened and settled in turn, at each of ``widths`` (the
+    page narrowed, not loaded again); pages with none are left out."""
     found = {}
     for path in paths:
+        page.set_viewport_size({"width": widths[0], "height": 800})
         page.goto(base + path, wait_until="load")
         page.evaluate(SETTLED)
-        if serious := serious_violations(page):
-            found[path or "/"] = serious
+        for width in widths:
+            page.set_viewport_size({"width": width, "height": 800})
+            page.evaluate(SETTLED)  # two frames: the layout follows the width
+            if serious := serious_violations(page):
+                found[f"{path or '/'} at {width} px"] = serious
     return found
 
 
@@ -105,28 +111,22 @@ def test_axe_finds_nothing_serious_on_any_page(every_page):
 
 
 @pytest.mark.browser
-@pytest.mark.parametrize(
+def test_axe_finds_nothing_serious_on_a_phone_and_a_laptop_in_the_dark(site, served):
     # Every page is audited at 1280 px and laid out at 390 px (test_site's one visit of each);
     # the sample is audited at both widths in the dark, where the colours change.
-    ("width", "scheme"),
-    [(1280, "dark"), (390, "dark")],
-    ids=str,
-)
-def test_axe_finds_nothing_serious_on_a_phone_and_in_the_dark(site, served, width, scheme):
     base, browser = served
     context = context_of(
-        browser, base, viewport={"width": width, "height": 800}, color_scheme=scheme
+        browser, base, viewport={"width": 1280, "height": 800}, color_scheme="dark"
     )
     try:
         page = context.new_page()
-        found = audit(page, base, sample(site))
+        found = audit(page, base, sample(site), widths=(1280, 390))
         # The scheme Material chose from the system's preference, not its default.
-        page.goto(base, wait_until="load")
         chosen = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
     finally:
         context.close()
     assert found == {}
-    assert chosen == {"light": "default", "dark": "slate"}[scheme]
+    assert chosen == "slate"
 
 
 # -------------------------------------------------------------------------- alt text

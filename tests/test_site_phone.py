@@ -9,8 +9,9 @@ Every page at 390 px comes from test_site's one visit of each page (narrowed aft
 from __future__ import annotations
 
 import pytest
-import test_site
-from test_site import external
+
+from tests import test_site
+from tests.test_site import external
 
 # test_site.py's fixtures: the session's one build (`served` and `every_page` are conftest's).
 built, site = test_site.built, test_site.site

@@ -15,7 +15,8 @@ import sys
 from pathlib import Path
 
 import pytest
-from test_site import ROOT, build_editions, built, pages, site  # noqa: F401 (fixtures)
+
+from tests.test_site import ROOT, build_editions, built, pages, site  # noqa: F401 (fixtures)
 
 pytestmark = pytest.mark.xdist_group("properdocs")
 

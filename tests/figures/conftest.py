@@ -8,12 +8,12 @@ import shutil
 from pathlib import Path
 
 import pytest
-from _servers import chromium
-from test_site import built, site  # noqa: F401 - the site, built once per session
 
 from cubic_curves.figures.library import write_static
 from tests.figures.pages import serving
 from tests.support.lab import lab  # noqa: F401 - a JupyterLab on loopback, per module
+from tests.support.servers import chromium
+from tests.test_site import built, site  # noqa: F401 - the site, built once per session
 
 HERE = Path(__file__).parent
 

@@ -11,9 +11,10 @@ import sys
 from collections.abc import Iterator
 from pathlib import Path
 
-from _servers import free_port, running
 from playwright.sync_api import Error as PlaywrightError
-from test_site import SETTLED, external
+
+from tests.support.servers import free_port, running
+from tests.test_site import SETTLED, external
 
 
 @contextlib.contextmanager

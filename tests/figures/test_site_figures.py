@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_site import built, site  # noqa: F401 - the site, built once per session
 
 from cubic_curves.figures import Figure
+from tests.test_site import built, site  # noqa: F401 - the site, built once per session
 
 pytestmark = [pytest.mark.browser, pytest.mark.xdist_group("site")]
 

@@ -16,7 +16,8 @@ import sys
 from pathlib import Path
 
 import pytest
-from _servers import free_port, running
+
+from tests.support.servers import free_port, running
 
 ROOT = Path(__file__).parents[2]
 JUPYTER = Path(sys.executable).parent / "jupyter"
