@@ -11,11 +11,12 @@ PYTEST_WORKERS ?= 2
 HUB_PORT ?= 8000
 HUB_PROXY := hub/node_modules/.package-lock.json
 
-.PHONY: help env system-deps lab hub test test-fast bench docs site lint lock clean
+.PHONY: help env system-deps lab hub students test test-fast bench docs site lint lock clean
 
 help:
 	@echo "make lab    - set up .venv and open the notebooks in JupyterLab (127.0.0.1, token on)"
 	@echo "make hub    - a local JupyterHub for a class (127.0.0.1:$(HUB_PORT)); prints the password and link"
+	@echo "make students - the branch students: the course without solutions/, for the hub's link"
 	@echo "make test   - set up .venv and run every test (doctests, notebooks, browser, site)"
 	@echo "make bench  - benchmarks against SciPy, printed as ratios"
 	@echo "make docs   - serve the reference site with live reload on 127.0.0.1"
@@ -70,6 +71,12 @@ $(HUB_PROXY): hub/package.json hub/package-lock.json
 # HUB_BRANCH are read from the environment (hub/launch.py says how).
 hub: env $(HUB_PROXY)
 	HUB_PORT=$(HUB_PORT) $(BIN)/python hub/launch.py
+
+# The course without solutions/ as the branch students, for the students' nbgitpuller link
+# (HUB_BRANCH=students); git and Python's standard library, no .venv. RELEASE="01 02" adds
+# those solutions after their deadline (hub/students.py says how).
+students:
+	$(or $(PYTHON),python3) hub/students.py $(if $(RELEASE),--release $(RELEASE))
 
 # The quick loop while editing: no browser, no notebooks.
 test-fast: env
