@@ -51,8 +51,8 @@ CROSS_TOPIC_TESTS = {
 # What the computing layers may import from the package: themselves (and numeric the palette,
 # the plain constants of the SVG it writes).
 MAY_IMPORT = {
-    "numeric": {"cubic_curves.numeric", "cubic_curves.palette"},
-    "symbolic": {"cubic_curves.symbolic"},
+    "numeric": {"cubic_curves.numeric", "cubic_curves.palette", "cubic_curves.conditions"},
+    "symbolic": {"cubic_curves.symbolic", "cubic_curves.conditions"},
 }
 DRAWING = ("cubic_curves.figures", "cubic_curves.notebook")
 CURRICULUM_WORDS = ("beyond", "lecture", "slides")

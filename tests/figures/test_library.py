@@ -9,10 +9,10 @@ import numpy as np
 from ipywidgets.widgets.widget import _remove_buffers
 
 from cubic_curves import palette
+from cubic_curves.conditions import END_CONDITIONS
 from cubic_curves.figures import Figure, NaturalSplineApp
 from cubic_curves.figures import library as lib
 from cubic_curves.numeric import HERMITE_MATRIX
-from cubic_curves.numeric._ends import END_CONDITIONS
 from cubic_curves.numeric._segments import BEZIER_TO_HERMITE
 from cubic_curves.numeric.knots import KNOT_KINDS
 

@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 from cubic_curves import numeric
+from cubic_curves.conditions import EACH_END, SPLINE_END_CONDITIONS
 from cubic_curves.figures.library import write_static
-from cubic_curves.numeric._ends import EACH_END, SPLINE_END_CONDITIONS
 from tests.figures.pages import serving
 from tests.figures.test_math import CHECK_IN_PAGE, HERE, case, node_test
 

@@ -8,6 +8,7 @@ import pytest
 import sympy
 from scipy.interpolate import CubicSpline
 
+from cubic_curves.conditions import EACH_END
 from cubic_curves.symbolic import (
     ERRATUM,
     end_row_derivation,
@@ -287,7 +288,6 @@ def test_closed_derivation_shows_the_closing_segment():
 
 # --- every end condition, each end its own ----------------------------------------------------
 
-EACH_END = ["natural", "clamped", "not-a-knot", "second-derivative"]
 PAIRS = [(start, end) for start in EACH_END for end in EACH_END]
 
 

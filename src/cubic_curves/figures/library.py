@@ -34,9 +34,9 @@ import traitlets
 from numpy.polynomial.legendre import leggauss
 
 from .. import palette, plotting
+from ..conditions import EACH_END, END_CONDITIONS, SPLINE_END_CONDITIONS
 from ..language import LANGUAGES, column
 from ..numeric import HERMITE_MATRIX
-from ..numeric._ends import EACH_END, END_CONDITIONS, SPLINE_END_CONDITIONS
 from ..numeric._segments import BEZIER_TO_HERMITE
 from ..numeric.knots import KNOT_KINDS
 from ..plotting import PROJECTOR_STYLE, SAMPLES_PER_SEGMENT, STEPS, TICKS

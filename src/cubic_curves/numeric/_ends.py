@@ -10,15 +10,11 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from ..conditions import EACH_END, END_CONDITIONS, SPLINE_END_CONDITIONS
 from ._validate import as_points, as_vector
 from .knots import knot_values
 from .piecewise import HermiteSpline
 
-END_CONDITIONS = ("natural", "clamped", "closed")
-"""What every constructor with ``ends`` accepts (Catmull-Rom, the command line)."""
-SPLINE_END_CONDITIONS = ("natural", "clamped", "closed", "not-a-knot", "second-derivative")
-"""What `natural_tangents` accepts: these, or a pair (start, end) of `EACH_END`."""
-EACH_END = ("natural", "clamped", "not-a-knot", "second-derivative")
 # The value each condition takes, by keyword: (keyword, what one value is, its pattern).
 _VALUES = {
     "clamped": ("end_tangents", "tangent", ("t_start", "t_end")),

@@ -15,6 +15,7 @@ from typing import Literal, NamedTuple
 
 import sympy
 
+from ..conditions import EACH_END
 from ._indexed import (
     GIVEN_SECOND,
     GIVEN_TANGENT,
@@ -36,7 +37,6 @@ from ._validate import as_ends, as_integer, check_option
 
 End = Literal["natural", "clamped", "not-a-knot", "second-derivative"]
 Ends = Literal["natural", "clamped", "closed", "not-a-knot", "second-derivative"] | tuple[End, End]
-EACH_END = ("natural", "clamped", "not-a-knot", "second-derivative")
 MAX_SEGMENTS = 2000  # A is a dense SymPy matrix: (n+1)^2 entries, 32 MB of references at 2000
 
 
