@@ -219,7 +219,7 @@ class CurvatureApp(PointsFigure):
     @property
     def jumps(self) -> dict[str, tuple[float, float]]:
         """The largest jump of Q', Q'' and κ at a joint, and the size of each there."""
-        return joint_jumps(self.spline)
+        return jumps_at_joints(self.spline)
 
     @classmethod
     def draw(cls, state: dict[str, Any]) -> Any:
@@ -245,7 +245,7 @@ class CurvatureApp(PointsFigure):
         comb.teeth.set_label(words["comb"].format(scale=written(state["scale"], words)))
         label_points(ax, points, [f"{words['point prefix']}{i}" for i in range(len(points))])
         plotting.legend(ax)
-        jumps = joint_jumps(spline)
+        jumps = jumps_at_joints(spline)
         panels = (
             ("Q'", "velocity panel", ("x'", "y'"), "Q' jump"),
             ("Q''", "acceleration panel", ("x''", "y''"), "Q'' jump"),
@@ -301,8 +301,9 @@ def joint_curvature(spline: numeric.HermiteSpline) -> np.ndarray:
     return np.column_stack([numeric.curvature(spline, before), numeric.curvature(spline, after)])
 
 
-def joint_jumps(spline: numeric.HermiteSpline) -> dict[str, tuple[float, float]]:
-    """For Q', Q'' and κ: the largest jump at a joint and the largest size there."""
+def jumps_at_joints(spline: numeric.HermiteSpline) -> dict[str, tuple[float, float]]:
+    """What the figure tells of the joints: for Q', Q'' (numeric.joint_jumps) and κ, the
+    largest jump at a joint and the largest size there, to judge the jump against."""
     after = spline.knots[1:-1]
     before = np.nextafter(after, -np.inf)
     found = {}
