@@ -122,6 +122,7 @@ def test_axe_finds_nothing_serious_on_a_phone_and_a_laptop_in_the_dark(site, ser
         page = context.new_page()
         found = audit(page, base, sample(site), widths=(1280, 390))
         # The scheme Material chose from the system's preference, not its default.
+        page.goto(base, wait_until="load")
         chosen = page.evaluate("document.body.getAttribute('data-md-color-scheme')")
     finally:
         context.close()

@@ -95,5 +95,6 @@ FIGURE_DPI = 100  # so that a panel is PANEL_WIDTH * FIGURE_DPI pixels wide
 # How a figure draws, the same in matplotlib and in the browser.
 SAMPLES_PER_SEGMENT = 64  # points on a drawn segment: smooth at a projector's size
 TANGENT_SCALE = 0.5  # tangent arrows at half their length: long tangents stay on screen
+BASIS_SAMPLES = 201  # points on a drawn basis function over [0, 1]
 TICKS = 6  # at most this many intervals between ticks on an axis
 TICK_STEPS = (1, 2, 5, 10)  # tick spacings: 1, 2 or 5 times a power of ten

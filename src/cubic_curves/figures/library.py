@@ -83,6 +83,7 @@ def browser_style() -> dict:
         "tick_steps": list(STEPS),
         "samples_per_segment": SAMPLES_PER_SEGMENT,
         "tangent_scale": palette.TANGENT_SCALE,
+        "basis_samples": palette.BASIS_SAMPLES,
     }
 
 

@@ -28,7 +28,7 @@ from matplotlib.lines import Line2D
 from matplotlib.text import Text
 
 from .. import numeric
-from ..palette import BASIS_COLOURS, FONT_SIZE, LINE_WIDTH, MARKER_SIZE, PALETTE
+from ..palette import BASIS_COLOURS, BASIS_SAMPLES, FONT_SIZE, LINE_WIDTH, MARKER_SIZE, PALETTE
 from .style import axis_labels, legend, title
 
 
@@ -72,7 +72,7 @@ class BasisArtists:
     ) -> None:
         """New functions (``basis(u)`` has shape (len(u), k)), marker at ``u``."""
         self.basis = basis
-        samples = np.linspace(0.0, 1.0, 201)
+        samples = np.linspace(0.0, 1.0, BASIS_SAMPLES)
         values = basis(samples)
         count = values.shape[1]
         labels = list(labels) if labels is not None else [line.get_label() for line in self.lines]

@@ -6,7 +6,7 @@ import { Figure, Functions, MovablePoints, line, mountable } from "./figure.js";
 import { bernstein } from "./math.js";
 
 const { max_degree: MAX_DEGREE } = APPS.BernsteinApp.shared;
-const SAMPLES = 201; // as plotting's basis figures
+const SAMPLES = STYLE.basis_samples; // as plotting's basis figures
 const FRAME = [-0.02, 1.02, -0.05, 1.15]; // as plotting's basis figure of [0, 1] values summing to 1
 const SUBSCRIPT = "₀₁₂₃₄₅₆₇₈₉";
 

@@ -7,7 +7,7 @@ import { HermiteSpline } from "./math.js";
 
 const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
 const { max_angle: MAX_ANGLE, max_length: MAX_LENGTH } = APPS.HermiteSegmentApp.shared; // degrees; a tip stops there
-const BASIS_SAMPLES = 201; // as plotting's basis figures
+const BASIS_SAMPLES = STYLE.basis_samples; // as plotting's basis figures
 // U M itself: the segment of the unit "points" and "tangents" of 4-D (as plotting's
 // hermite_basis_functions asks numeric), so M is never written out here.
 const IDENTITY = [0, 1, 2, 3].map((k) => [0, 1, 2, 3].map((j) => (j === k ? 1 : 0)));

@@ -2,11 +2,10 @@
 // tangents, Q''(t) across the joints, and an optional dashed curve with hand-chosen tangents.
 
 import { STYLE } from "./constants.js";
-import { Joints, MovablePoints, PointsFigure, arrows, line, mountable, splinePath } from "./figure.js";
+import { COMPONENT_DASH, Joints, MovablePoints, PointsFigure, arrows, line, mountable, splinePath } from "./figure.js";
 import { HermiteSpline, derivativeSamples, naturalTangents } from "./math.js";
 
 const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
-const COMPONENT_DASH = [false, true]; // x'' solid, y'' dashed, as matplotlib's figure
 
 class NaturalSpline extends PointsFigure {
   constructor(root, model) {

@@ -494,8 +494,8 @@ export class Joints {
   }
 }
 
-const COMPONENT_DASH = [false, true]; // x solid, y dashed, as matplotlib's derivative plots
-const DERIVATIVE_SAMPLES = { 1: 32, 2: 2, 3: 2 }; // per segment: Q' quadratic, Q'' linear, Q''' constant
+export const COMPONENT_DASH = [false, true]; // x solid, y dashed, as matplotlib's derivative plots
+export const DERIVATIVE_SAMPLES = { 1: 32, 2: 2, 3: 2 }; // per segment: Q' quadratic, Q'' linear, Q''' constant
 
 /**
  * A panel of Q^(nu)(t) across the joints, as plotting's derivative_plot: the x and y components

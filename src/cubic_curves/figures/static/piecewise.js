@@ -3,14 +3,12 @@
 // Q'(t) and Q''(t) across the joints, and which continuity each joint keeps.
 
 import { APPS, STYLE } from "./constants.js";
-import { Figure, Joints, MovablePoints, arrows, clamp, line, mountable, splinePath } from "./figure.js";
+import { COMPONENT_DASH, DERIVATIVE_SAMPLES, Figure, Joints, MovablePoints, arrows, clamp, line, mountable, splinePath } from "./figure.js";
 import { HermiteSpline, derivativeSamples, jointJumps } from "./math.js";
 
 const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
 const { same: SAME } = APPS.PiecewiseHermiteApp.shared; // a jump or a turn this small is none
 const MAX_LENGTH = 8; // the length slider's range, at least (as the old app's)
-const COMPONENT_DASH = [false, true]; // x solid, y dashed, as matplotlib's figure
-const SAMPLES = { 1: 32, 2: 2 }; // per segment: Q' is quadratic, Q'' linear (its ends draw it)
 
 const degrees = (radians) => (radians * 180) / Math.PI;
 const radians = (angle) => angle * (Math.PI / 180);
@@ -42,7 +40,7 @@ class Derivative {
   }
 
   draw(spline) {
-    const [t, values] = derivativeSamples(spline, this.nu, SAMPLES[this.nu]);
+    const [t, values] = derivativeSamples(spline, this.nu, DERIVATIVE_SAMPLES[this.nu]);
     this.lines.forEach((curve, axis) => curve.set(t, values.map((v) => v[axis])));
     let [low, high] = [Infinity, -Infinity];
     for (const row of values) {
