@@ -41,7 +41,8 @@ class EndConditions extends PointsFigure {
       this.views[ends] = {
         panel,
         curve: line(panel, palette.curve, { layer: 3 }),
-        arrows: arrows(panel, palette.tangent, { names: (i) => `${this.name(i)}'` }),
+        // A clamped end's tangent tip is a handle that carries its own name.
+        arrows: arrows(panel, palette.tangent, { names: (i, count) => (ends === "clamped" && (i === 0 || i === count - 1) ? null : `${this.name(i)}'`) }),
         note: this.readout("", { panel }),
       };
     }

@@ -375,22 +375,26 @@ export class Arrows extends Line {
     super.set(xs, ys);
   }
 
-  /** Each arrow's name beside its tip, as a point's beside it; none when there are too many. */
+  /** Each arrow's name beside its tip, as a point's beside it; none when there are too many,
+   * or where `names(i, count)` gives none (a tip that is a handle has its own). Near the
+   * board's right edge a name goes to the left of its tip, not off the board. */
   label(starts, ends) {
     const panel = this.panel;
-    const named = ends.length <= NAMED;
-    const count = named ? ends.length : 0;
+    const count = ends.length <= NAMED ? ends.length : 0;
     while (this.labels.length < count) {
       const text = panel.board.create("text", [0, 0, ""], textStyle(() => panel.scale * STYLE.font_size, { offset: [8, 10], layer: 9 }));
       text.rendNode?.setAttribute("aria-hidden", "true"); // the points' own names are spoken
       this.labels.push(text);
     }
+    const [left, , right] = panel.board.getBoundingBox();
     this.labels.forEach((text, i) => {
-      const visible = i < count && (ends[i][0] !== starts[i][0] || ends[i][1] !== starts[i][1]);
+      const name = i < count ? this.names(i, count) : null;
+      const visible = Boolean(name) && (ends[i][0] !== starts[i][0] || ends[i][1] !== starts[i][1]);
       if (visible) {
-        const name = this.names(i);
         if (text.plaintext !== name) text.setText(name);
         if (text.X() !== ends[i][0] || text.Y() !== ends[i][1]) text.setCoords(ends[i][0], ends[i][1]);
+        const anchorX = ends[i][0] > right - 0.15 * (right - left) ? "right" : "left";
+        if (text.visProp.anchorx !== anchorX) text.setAttribute({ anchorX, offset: [anchorX === "right" ? -8 : 8, 10] });
       }
       if (text.visProp.visible !== visible) text.setAttribute({ visible });
       panel.touch(text);
