@@ -438,6 +438,9 @@ PAGE_REPORT = """async () => {
     // TeX that Markdown ate the delimiters of still shows its commands: \\qquad, \\dots, _{.
     leftover_tex: (text.match(/\\\\(?:[a-zA-Z]{2,}|[,;!])|[_^]\\{/g) || []).slice(0, 5),
     raw_tex: ['$$', '\\\\(', '\\\\)', '\\\\[', '\\\\]', '\\\\begin{'].filter(s => text.includes(s)),
+    // The navigation and the table of contents show headings as text: no TeX there either.
+    nav_tex: [...document.querySelectorAll('.md-nav__link')].map(n => n.textContent.trim())
+      .filter(t => /[$]|\\\\[()\\[\\]]/.test(t)).slice(0, 5),
     // A bracket \\left[ … \\right] and its matrix must start at the same height.
     misaligned: [...content.querySelectorAll('mjx-mo > mjx-stretchy-v')].filter(bracket => {
       const table = bracket.parentElement.parentElement.querySelector(':scope > mjx-mtable');
@@ -491,6 +494,7 @@ def test_every_page_in_chromium(site, every_page):
         found += [f"math not typeset: {text!r}" for text in report["untypeset"]]
         found += [f"TeX error: {text!r}" for text in report["tex_errors"]]
         found += [f"raw TeX in the text: {text!r}" for text in report["raw_tex"]]
+        found += [f"TeX in the navigation: {text!r}" for text in report["nav_tex"]]
         found += [f"TeX left as text: {text!r}" for text in report["leftover_tex"]]
         if report["misaligned"]:
             found.append(f"{report['misaligned']} matrices shifted against their brackets")
