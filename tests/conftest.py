@@ -49,8 +49,8 @@ def every_page(site, served) -> dict[str, dict]:
     Path -> "report", "log", "axe" (serious), "figure_axe" (any inside a figure), "figures",
     "phone"."""
     from tests.figures.pages import figure_fits, figures_moved
+    from tests.support.axe import axe_violations, by_place, serious
     from tests.test_site import PAGE_REPORT, pages, url_of, visit
-    from tests.test_site_a11y import axe_violations, inside_figures, serious
     from tests.test_site_phone import LAYOUT
 
     base, browser = served
@@ -61,7 +61,7 @@ def every_page(site, served) -> dict[str, dict]:
         try:
             report = page.evaluate(PAGE_REPORT)
             violations = axe_violations(page)
-            figure_axe = inside_figures(page, violations)
+            figure_axe, _ = by_place(page, violations)  # any impact inside a figure
             # Moved only after the audit: a press on a figure lets the browser skip drawing the
             # cells off screen (site.js), and the audit is of the whole page as it loads.
             figures = figures_moved(page)

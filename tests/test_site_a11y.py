@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from tests import test_site
+from tests.support.axe import axe_violations, serious
 from tests.support.servers import free_port, running
 from tests.test_site import SETTLED, external, pages, url_of
 
@@ -23,7 +24,6 @@ from tests.test_site import SETTLED, external, pages, url_of
 built, site = test_site.built, test_site.site
 pytestmark = pytest.mark.xdist_group("site")
 
-SERIOUS = ("serious", "critical")
 NO_ALT = "No description has been provided for this image"
 SAMPLE = ("", "notebooks/03_natural_spline/", "api/numeric/")
 
@@ -50,37 +50,8 @@ def context_of(browser, base: str, **options):
     return context
 
 
-def axe_violations(page) -> list[dict]:
-    """axe-core's violations on the page as it is, of every impact."""
-    from axe_playwright_python.sync_playwright import Axe
-
-    return Axe().run(page).response["violations"]
-
-
-def serious(violations: list[dict]) -> list[str]:
-    """The serious and critical ones: rule, then the nodes."""
-    return [
-        f"{v['id']} ({v['impact']}): {v['help']} — "
-        + "; ".join(" ".join(node["target"]) for node in v["nodes"][:5])
-        + (f" … and {len(v['nodes']) - 5} more" if len(v["nodes"]) > 5 else "")
-        for v in violations
-        if v["impact"] in SERIOUS
-    ]
-
-
 def serious_violations(page) -> list[str]:
     return serious(axe_violations(page))
-
-
-INSIDE_A_FIGURE = """(targets) => targets.map(
-    target => !!document.querySelector(target)?.closest('[data-cubic-figure]'))"""
-
-
-def inside_figures(page, violations: list[dict]) -> list[str]:
-    """The violations of any impact found inside a live figure: rule and node."""
-    found = [(v["id"], " ".join(node["target"])) for v in violations for node in v["nodes"]]
-    inside = page.evaluate(INSIDE_A_FIGURE, [target for _, target in found]) if found else []
-    return [f"{rule}: {target}" for (rule, target), yes in zip(found, inside, strict=True) if yes]
 
 
 def audit(page, base: str, paths: list[str], widths: tuple[int, ...]) -> dict[str, list[str]]:

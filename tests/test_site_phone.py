@@ -11,7 +11,7 @@ from __future__ import annotations
 import pytest
 
 from tests import test_site
-from tests.test_site import external
+from tests.test_site import SETTLED, external
 
 # test_site.py's fixtures: the session's one build (`served` and `every_page` are conftest's).
 built, site = test_site.built, test_site.site
@@ -22,10 +22,7 @@ SAMPLE = ("", "notebooks/03_natural_spline/", "notebooks/11_curvature/", "api/nu
 
 # What a page shows a reader at this width, measured once it has typeset its math.
 LAYOUT = r"""async () => {
-  if (window.MathJax && MathJax.startup) await MathJax.startup.promise;
-  if (window.mkdocsJupyterMathJax) await window.mkdocsJupyterMathJax.refresh();
-  if (window.MathJax && MathJax.startup) await MathJax.startup.promise;
-  await new Promise(done => requestAnimationFrame(() => requestAnimationFrame(done)));
+  await (SETTLED)();
   const name = e => e.tagName.toLowerCase() + '.' + [...e.classList].join('.');
   const scrolls = e => e.scrollWidth > e.clientWidth + 1;
   // A box that scrolls sideways: it must say so (a scrollbar not hidden or transparent), take
@@ -72,7 +69,7 @@ LAYOUT = r"""async () => {
     cellsOffScreen: cells.filter(c => c.getBoundingClientRect().right > innerWidth + 1).length,
     unlabelled: cells.filter(c => !c.dataset.label).length,
   };
-}"""
+}""".replace("SETTLED", SETTLED)
 
 
 def layouts(browser, base: str, width: int, paths: list[str]) -> dict[str, dict]:

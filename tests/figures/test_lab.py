@@ -17,6 +17,7 @@ import pytest
 
 from cubic_curves.figures import Figure
 from tests.figures.pages import MOVABLE, drag
+from tests.support.axe import SERIOUS, axe_violations, by_place
 from tests.support.lab import ERRORS, RUN_ALL
 
 pytestmark = pytest.mark.browser
@@ -28,8 +29,6 @@ LIVE = [  # notebook, variable, index of its figure
     ("04_bernstein.ipynb", "app", 0),
 ]
 AUDITED = "03_natural_spline.ipynb"  # axe-core runs on this notebook's page in JupyterLab
-SERIOUS = ("serious", "critical")
-INSIDE_A_FIGURE = "(selector) => !!document.querySelector(selector)?.closest('[data-cubic-figure]')"
 FOCUSABLE = f"{MOVABLE}, select, input"
 RUN_NEW_CELL = """async (source) => {
     const app = window.jupyterapp;
@@ -67,7 +66,9 @@ def test_what_is_dragged_in_a_figure_is_in_the_kernel(
         drag(page, target, 40, -30, steps=6)
         assert json.loads(figure.get_attribute("data-state")) != before
         if notebook == AUDITED:
-            ours, upstream = serious_violations(page)
+            ours, upstream = by_place(
+                page, [v for v in axe_violations(page) if v["impact"] in SERIOUS]
+            )
             # JupyterLab's own (its toolbars, its file browser) are upstream's to fix: listed.
             print(f"JupyterLab's own serious or critical axe violations: {upstream}")
             assert ours == []
@@ -107,19 +108,3 @@ def test_what_is_dragged_in_a_figure_is_in_the_kernel(
         assert not failures, failures
     finally:
         page.close()
-
-
-def serious_violations(page) -> tuple[list[str], list[str]]:
-    """axe-core's serious and critical violations on the page: those inside a live figure
-    (this project's), and JupyterLab's own (upstream), each as "rule: selector"."""
-    from axe_playwright_python.sync_playwright import Axe
-
-    ours, upstream = [], []
-    for violation in Axe().run(page).response["violations"]:
-        if violation["impact"] not in SERIOUS:
-            continue
-        for node in violation["nodes"]:
-            selector = node["target"][0]
-            inside = isinstance(selector, str) and page.evaluate(INSIDE_A_FIGURE, selector)
-            (ours if inside else upstream).append(f"{violation['id']}: {selector}")
-    return ours, upstream

@@ -4,7 +4,7 @@
 // top. ControlFigure (control points that move) and bezierPath serve de_casteljau.js too.
 
 import { APPS, STYLE } from "./constants.js";
-import { Dots, Label, Marker, MovablePoints, PointsFigure, arrows, line, mountable, splinePath } from "./figure.js";
+import { Dots, Label, Marker, MovablePoints, PointsFigure, arrows, line, mountable, splinePath, tipsOf } from "./figure.js";
 import { HermiteSpline, bezier, bezierDerivative, bezierToHermite, convexHull, elevateBezier } from "./math.js";
 
 const { elevate_max: ELEVATE_MAX } = APPS.BezierApp.shared; // the slider's end
@@ -257,7 +257,7 @@ class BezierAsHermite extends ControlFigure {
     this.polygon.set(...through(control));
     this.curve.set(...bezierPath(control, pixel));
     this.twin.set(...splinePath(twin, pixel));
-    const tips = [p0, p1].map((p, i) => p.map((value, axis) => value + TANGENT_SCALE * this.geometry[2 + i][axis]));
+    const tips = tipsOf([p0, p1], this.geometry.slice(2, 4), TANGENT_SCALE);
     this.arrows.set([p0, p1], tips);
     [p0, p1].forEach((p, i) => this.tangentNames[i].place(p.map((value, axis) => (value + tips[i][axis]) / 2)));
     this.handles.place(control);

@@ -3,7 +3,7 @@
 // tension, continuity and bias, and Q''(t) of each across the joints with its largest jump.
 
 import { APPS, KNOT_KINDS, STYLE } from "./constants.js";
-import { Derivative, MovablePoints, PointsFigure, arrows, line, mountable, splinePath } from "./figure.js";
+import { Derivative, MovablePoints, PointsFigure, arrows, line, mountable, splinePath, tipsOf } from "./figure.js";
 import { knotsOf } from "./knots.js";
 import { HermiteSpline, jointJumps, kochanekBartelsTangents, naturalSpline, resolveKnots } from "./math.js";
 
@@ -126,11 +126,11 @@ class CatmullRom extends PointsFigure {
     const pixel = this.curvePanel.pixel;
     this.curve.set(...splinePath(spline, pixel));
     this.naturalCurve.set(...splinePath(natural, pixel));
-    this.leavingArrows.set(points, points.map((p, i) => [p[0] + TANGENT_SCALE * leaving[i][0], p[1] + TANGENT_SCALE * leaving[i][1]]));
+    this.leavingArrows.set(points, tipsOf(points, leaving, TANGENT_SCALE));
     // Where the arriving tangent differs (a corner), its arrow ends at the point.
     const corners = points.map((_, i) => i).filter((i) => arriving[i].some((v, axis) => v !== leaving[i][axis]));
     this.arrivingArrows.set(
-      corners.map((i) => [points[i][0] - TANGENT_SCALE * arriving[i][0], points[i][1] - TANGENT_SCALE * arriving[i][1]]),
+      tipsOf(corners.map((i) => points[i]), corners.map((i) => arriving[i]), -TANGENT_SCALE),
       corners.map((i) => points[i]),
     );
     this.movable.place(points);

@@ -3,7 +3,7 @@
 // chosen by hand, and Q'(t), Q''(t), κ(t) across the joints with the largest jump at a joint.
 
 import { APPS, STYLE } from "./constants.js";
-import { Derivative, Joints, MovablePoints, PointsFigure, arrows, fitted, line, mountable, splinePath } from "./figure.js";
+import { Derivative, Joints, MovablePoints, PointsFigure, arrows, fitted, line, mountable, splinePath, tipsOf } from "./figure.js";
 import { HermiteSpline, catmullRomTangents, curvature, curvatureComb, derivativeSamples, jointJumps, naturalTangents, nextDown } from "./math.js";
 
 const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
@@ -124,8 +124,7 @@ class Curvature extends PointsFigure {
     this.tangents = this.tangentsOf(points);
     const spline = new HermiteSpline(points, this.tangents);
     this.curve.set(...splinePath(spline, this.curvePanel.pixel));
-    const tips = points.map((p, i) => [p[0] + TANGENT_SCALE * this.tangents[i][0], p[1] + TANGENT_SCALE * this.tangents[i][1]]);
-    this.arrows.set(points, tips);
+    this.arrows.set(points, tipsOf(points, this.tangents, TANGENT_SCALE));
     this.movable.place(points);
     this.movable.select(point);
     const perSegment = Math.max(8, Math.min(SAMPLES, Math.floor(MOST_SAMPLES / spline.segments)));

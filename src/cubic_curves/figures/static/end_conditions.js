@@ -3,7 +3,7 @@
 // each with its curve, tangents and a note of what its ends promise. natural.js re-exports it.
 
 import { APPS, STYLE } from "./constants.js";
-import { MovablePoints, PointsFigure, SharedPoints, arrows, clamp, line, mountable, polar, splinePath, tangentFromTip } from "./figure.js";
+import { MovablePoints, PointsFigure, SharedPoints, arrows, clamp, line, mountable, polar, splinePath, tangentFromTip, tipsOf } from "./figure.js";
 import { jointJumps, naturalTangents, splineThrough } from "./math.js";
 
 // From the Python app (figures/natural.py): the panels in order, the arrows' scales, the ranges.
@@ -15,10 +15,6 @@ const {
   max_second_derivative: MAX_SECOND_DERIVATIVE, // each component of a given Q''
 } = APPS.EndConditionsApp.shared;
 const TANGENT_SCALE = STYLE.tangent_scale; // tangents at half their length
-
-function tipsOf(starts, vectors, scale) {
-  return starts.map((p, i) => [p[0] + scale * vectors[i][0], p[1] + scale * vectors[i][1]]);
-}
 
 class EndConditions extends PointsFigure {
   constructor(root, model) {

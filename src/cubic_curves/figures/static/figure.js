@@ -41,7 +41,7 @@ const SYNC_INTERVAL = 100; // ms between two messages to the kernel while a drag
 
 export { suppressed } from "./dom.js";
 export { Arrows, COMPONENT_DASH, DERIVATIVE_SAMPLES, Derivative, Dots, Functions, Joints, Label, Line, Marker, Panel, arrows, fitted, line, splinePath } from "./panel.js";
-export { MovablePoints, SharedPoints, clamp, polar, tangentFromTip } from "./points.js";
+export { MovablePoints, SharedPoints, clamp, polar, tangentFromTip, tipsOf } from "./points.js";
 
 export class Figure {
   /**

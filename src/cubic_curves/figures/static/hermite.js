@@ -2,7 +2,7 @@
 // tangents P0', P1' and the point Q(u); the four basis functions (the entries of U M) at u.
 
 import { APPS, STYLE } from "./constants.js";
-import { Figure, Functions, Marker, MovablePoints, arrows, clamp, line, mountable, polar, splinePath, tangentFromTip } from "./figure.js";
+import { Figure, Functions, Marker, MovablePoints, arrows, clamp, line, mountable, polar, splinePath, tangentFromTip, tipsOf } from "./figure.js";
 import { HermiteSpline } from "./math.js";
 
 const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
@@ -144,7 +144,7 @@ class HermiteSegment extends Figure {
     this.tangents = polar(angles.map((angle, i) => [angle, lengths[i]])); // P0', P1'
     const spline = new HermiteSpline(points, this.tangents);
     this.curve.set(...splinePath(spline, this.curvePanel.pixel));
-    const tips = points.map((p, i) => [p[0] + TANGENT_SCALE * this.tangents[i][0], p[1] + TANGENT_SCALE * this.tangents[i][1]]);
+    const tips = tipsOf(points, this.tangents, TANGENT_SCALE);
     this.arrows.set(points, tips);
     this.movable.place(points);
     this.tips.place(tips);

@@ -2,7 +2,7 @@
 // tangents, Q''(t) across the joints, and an optional dashed curve with hand-chosen tangents.
 
 import { STYLE } from "./constants.js";
-import { COMPONENT_DASH, Joints, MovablePoints, PointsFigure, arrows, line, mountable, splinePath } from "./figure.js";
+import { COMPONENT_DASH, Joints, MovablePoints, PointsFigure, arrows, line, mountable, splinePath, tipsOf } from "./figure.js";
 import { HermiteSpline, derivativeSamples, naturalTangents } from "./math.js";
 
 const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
@@ -88,8 +88,7 @@ class NaturalSpline extends PointsFigure {
     this.tangents = naturalTangents(points);
     const spline = new HermiteSpline(points, this.tangents);
     this.curve.set(...splinePath(spline, pixel));
-    const tips = points.map((p, i) => [p[0] + TANGENT_SCALE * this.tangents[i][0], p[1] + TANGENT_SCALE * this.tangents[i][1]]);
-    this.arrows.set(points, tips);
+    this.arrows.set(points, tipsOf(points, this.tangents, TANGENT_SCALE));
     this.movable.place(points);
     this.movable.select(point);
     const handSpline = hand === null ? null : new HermiteSpline(points, hand);

@@ -390,14 +390,16 @@ export class Arrows extends Line {
     this.labels.forEach((text, i) => {
       const name = i < count ? this.names(i, count) : null;
       const visible = Boolean(name) && (ends[i][0] !== starts[i][0] || ends[i][1] !== starts[i][1]);
+      let changed = text.visProp.visible !== visible;
       if (visible) {
+        const anchorX = ends[i][0] > right - 0.15 * (right - left) ? "right" : "left";
+        changed ||= text.plaintext !== name || text.X() !== ends[i][0] || text.Y() !== ends[i][1] || text.visProp.anchorx !== anchorX;
         if (text.plaintext !== name) text.setText(name);
         if (text.X() !== ends[i][0] || text.Y() !== ends[i][1]) text.setCoords(ends[i][0], ends[i][1]);
-        const anchorX = ends[i][0] > right - 0.15 * (right - left) ? "right" : "left";
         if (text.visProp.anchorx !== anchorX) text.setAttribute({ anchorX, offset: [anchorX === "right" ? -8 : 8, 10] });
       }
       if (text.visProp.visible !== visible) text.setAttribute({ visible });
-      panel.touch(text);
+      if (changed) panel.touch(text); // the arrows are set at every frame of a drag
     });
   }
 }

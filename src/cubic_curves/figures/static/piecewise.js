@@ -3,7 +3,7 @@
 // Q'(t) and Q''(t) across the joints, and which continuity each joint keeps.
 
 import { APPS, STYLE } from "./constants.js";
-import { COMPONENT_DASH, DERIVATIVE_SAMPLES, Figure, Joints, MovablePoints, arrows, clamp, line, mountable, splinePath } from "./figure.js";
+import { COMPONENT_DASH, DERIVATIVE_SAMPLES, Figure, Joints, MovablePoints, arrows, clamp, line, mountable, splinePath, tipsOf } from "./figure.js";
 import { HermiteSpline, derivativeSamples, jointJumps } from "./math.js";
 
 const TANGENT_SCALE = STYLE.tangent_scale; // arrows at half their length
@@ -236,9 +236,8 @@ class PiecewiseHermite extends Figure {
     const leaving = this.leaving;
     const spline = new HermiteSpline(points, tangents, null, outgoing);
     this.curve.set(...splinePath(spline, this.curvePanel.pixel));
-    const tip = (p, v) => [p[0] + TANGENT_SCALE * v[0], p[1] + TANGENT_SCALE * v[1]];
-    const tips = points.map((p, i) => tip(p, tangents[i]));
-    const leavingTips = points.map((p, i) => tip(p, leaving[i]));
+    const tips = tipsOf(points, tangents, TANGENT_SCALE);
+    const leavingTips = tipsOf(points, leaving, TANGENT_SCALE);
     // A leaving tangent of its own at an interior point where it differs from the arriving one.
     const own = points.map((_, i) => i > 0 && i < points.length - 1 && leaving[i].some((v, axis) => v !== tangents[i][axis]));
     this.arrows.set(points, tips);

@@ -161,6 +161,11 @@ export function polar(pairs) {
   });
 }
 
+/** The tips of arrows drawn from `starts` along `vectors`, each at `scale` of its length. */
+export function tipsOf(starts, vectors, scale) {
+  return starts.map((p, i) => [p[0] + scale * vectors[i][0], p[1] + scale * vectors[i][1]]);
+}
+
 /** The tangent whose arrow, drawn from `point` at `scale` of its length, ends at `tip`, as
  * {length, angle}: at most `maxLength` long, its angle (degrees) within ±`maxAngle`. A tangent
  * of length 0 has no direction: it keeps its angle (none is given). */
