@@ -55,8 +55,11 @@ lab: env
 	$(BIN)/jupyter lab --notebook-dir=notebooks --ip=127.0.0.1 --port=$(PORT) \
 	  $(if $(filter 0,$(shell id -u)),--allow-root) --ServerApp.open_browser=False
 
+# Branch coverage where sys.monitoring measures it (Python >= 3.14; pyproject.toml says why).
+BRANCHES := import sys; print("--cov-branch" if sys.version_info >= (3, 14) else "")
 test: env system-deps $(HUB_PROXY)
-	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup --cov --cov-report=term
+	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup --cov --cov-report=term \
+	  $$($(BIN)/python -c '$(BRANCHES)')
 
 # The hub's proxy, configurable-http-proxy, comes from npm into hub/node_modules (pinned by
 # hub/package-lock.json). Only `make hub` and the hub's tests need Node.js (>= 18); `make lab` never.
