@@ -23,12 +23,18 @@ help:
 	@echo "make site   - build the reference site into site/, the Danish edition into site/da/"
 	@echo "make lock   - re-pin requirements/constraints.txt to what is installed"
 
-# The environment is rebuilt when the project's dependencies or their pins change.
+# The environment is rebuilt when the project's dependencies or their pins change. uv installs
+# and byte-compiles the pinned set in half pip's time, on both cores (26 s against 59 s here).
+# Compiled at install, not on first import: where PYTHONDONTWRITEBYTECODE is set, every process
+# (each kernel, each server) would compile all it imports again. uv reads no pip.conf: behind
+# a package mirror of your own, set UV_INDEX_URL. Should uv fail, pip installs the same set.
 $(BIN)/.installed: pyproject.toml $(CONSTRAINTS)
 	@test -n "$(PYTHON)" || { echo "error: no Python >= 3.12 found (set PYTHON=...)"; exit 1; }
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c $(CONSTRAINTS) -e ".[dev]"
+	$(BIN)/python -m pip install --quiet -c $(CONSTRAINTS) uv
+	$(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python -c $(CONSTRAINTS) \
+	  -e ".[dev]" || $(BIN)/python -m pip install --quiet -c $(CONSTRAINTS) -e ".[dev]"
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
 	touch $@
 
