@@ -15,6 +15,10 @@ site_dir: site/da
 theme:
   language: da
 
+plugins:
+  mkdocs-jupyter:
+    cache_dir: .cache/mkdocs-jupyter/da
+
 # The lecture notebooks in Danish (docs/hooks/notebooks.py reads extra.notebooks); the pages
 # beyond the slides and the API reference are the English edition's, one folder up.
 nav:

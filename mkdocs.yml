@@ -93,41 +93,44 @@ extra_javascript:
 extra_css:
   - assets/stylesheets/site.css
 
+# A mapping, not a list, so that mkdocs.da.yml can change one option (INHERIT merges mappings).
 plugins:
-  - search
-  - mkdocs-jupyter:
-      include: ["*.ipynb"]
-      # The hook hands over notebooks it has executed and cached,
-      # each live figure's output already turned into its element.
-      execute: false
-      allow_errors: false
-      # Notebook Markdown goes through this site's Markdown extensions (arithmatex above).
-      markdown_cell_processor: mkdocs
-      include_requirejs: false
-      mathjax_version: 3
-      # Only a fallback: the page's own MathJax script (extra_javascript) is found and reused.
-      custom_mathjax_url: ../../assets/mathjax/tex-chtml.js
-      remove_tag_config:
-        remove_input_tags:
-          - hide-input
-        # The first cell, setup_notebook(), chooses a backend and a language: nothing for a reader.
-        remove_cell_tags:
-          - remove-cell
-  - mkdocstrings:
-      default_handler: python
-      handlers:
-        python:
-          paths: [src]
-          options:
-            docstring_style: numpy
-            show_source: false
-            show_root_heading: false  # the page's own heading names the module
-            show_root_toc_entry: false
-            members_order: source
-            merge_init_into_class: true
-            show_signature_annotations: true
-            separate_signature: true
-            heading_level: 2
+  search: {}
+  mkdocs-jupyter:
+    include: ["*.ipynb"]
+    # Each edition has its own cache: a build evicts the entries it did not use.
+    cache_dir: .cache/mkdocs-jupyter/en
+    # The hook hands over notebooks it has executed and cached,
+    # each live figure's output already turned into its element.
+    execute: false
+    allow_errors: false
+    # Notebook Markdown goes through this site's Markdown extensions (arithmatex above).
+    markdown_cell_processor: mkdocs
+    include_requirejs: false
+    mathjax_version: 3
+    # Only a fallback: the page's own MathJax script (extra_javascript) is found and reused.
+    custom_mathjax_url: ../../assets/mathjax/tex-chtml.js
+    remove_tag_config:
+      remove_input_tags:
+        - hide-input
+      # The first cell, setup_notebook(), chooses a backend and a language: nothing for a reader.
+      remove_cell_tags:
+        - remove-cell
+  mkdocstrings:
+    default_handler: python
+    handlers:
+      python:
+        paths: [src]
+        options:
+          docstring_style: numpy
+          show_source: false
+          show_root_heading: false  # the page's own heading names the module
+          show_root_toc_entry: false
+          members_order: source
+          merge_init_into_class: true
+          show_signature_annotations: true
+          separate_signature: true
+          heading_level: 2
 extra:
   generator: false  # no "Made with Material" link: the pages link to no other site
   # The language switcher: the Danish edition (mkdocs.da.yml) is built into site/da.
