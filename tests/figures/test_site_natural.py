@@ -32,14 +32,56 @@ def assert_tangents_are_numerics(current: dict) -> None:
     assert np.allclose(current["tangents"], expected, rtol=0, atol=1e-12 * scale)
 
 
-@pytest.fixture
-def figure_page(site_served):
+# The figure as the page has it before any script ran, mounted again by the site's own code:
+# a test after another finds it as a reader who has just opened the page does.
+REMOUNT = """async (selector) => {
+    const html = await (await fetch(location.href)).text();
+    const built = new DOMParser().parseFromString(html, "text/html");
+    const fresh = document.adoptNode(built.querySelector(selector));
+    document.querySelector(selector).replaceWith(fresh);
+    const { mount } = await import(document.querySelector('script[src$="figures/site.js"]').src);
+    await mount(fresh);
+}"""
+
+
+def opened(site_served):
     base, browser = site_served
     context, page, log = open_page(browser, base + PAGE)
     page.evaluate("globalThis.cubicFigures.then(() => true)")  # mounted
+    return context, page, log
+
+
+def clean(log: dict) -> bool:
+    return log["console"] == [] and log["external"] == [] and log["failed"] == []
+
+
+@pytest.fixture(scope="module")
+def shared_page(site_served):
+    """The page loaded once (the costly part: its math) for the tests that only use its
+    figure; the figures' site test and `fresh_page` are the ones that load it anew."""
+    context, page, log = opened(site_served)
+    yield page, log, []
+    context.close()
+
+
+@pytest.fixture
+def figure_page(shared_page):
+    """The page with its figure as mounted from the notebook's state."""
+    page, log, used = shared_page
+    if used:
+        page.evaluate(REMOUNT, FIGURE)
+    used.append(True)
+    yield page, log
+    assert clean(log)
+
+
+@pytest.fixture
+def fresh_page(site_served):
+    """The page just loaded, for a test of the page around the figure."""
+    context, page, log = opened(site_served)
     yield page, log
     context.close()
-    assert log["console"] == [] and log["external"] == [] and log["failed"] == []
+    assert clean(log)
 
 
 def point(page, index: int):
@@ -73,8 +115,8 @@ def test_a_mouse_drag_moves_the_point_and_every_tangent_follows(figure_page):
     assert target.get_attribute("aria-label").startswith("P2, x ")
 
 
-def test_the_page_keeps_its_place_as_a_reader_scrolls_to_the_figure_drags_and_reads_on(figure_page):
-    page, _ = figure_page
+def test_the_page_keeps_its_place_as_a_reader_scrolls_to_the_figure_drags_and_reads_on(fresh_page):
+    page, _ = fresh_page
     target = point(page, 2)
     on_the_page = "e => e.getBoundingClientRect().top + window.scrollY"
     settled = "() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))"

@@ -67,16 +67,19 @@ function skipCellsOffScreen(document) {
   document.defaultView.addEventListener("resize", () => root.classList.remove("cubic-skip-cells"));
 }
 
+/** One figure: its app mounted on `root`, from the state the page wrote into it. */
+export async function mount(root) {
+  const module = await import(`./${root.dataset.cubicFigure}.js`);
+  return module[root.dataset.app](root, new LocalModel(JSON.parse(root.dataset.state)));
+}
+
 export async function mountAll(document) {
   const figures = [...document.querySelectorAll("[data-cubic-figure]")];
   if (!figures.length) return [];
   skipCellsOffScreen(document);
   await Promise.all(STYLES.map(stylesheet));
   const mounted = [];
-  for (const root of figures) {
-    const module = await import(`./${root.dataset.cubicFigure}.js`);
-    mounted.push(module[root.dataset.app](root, new LocalModel(JSON.parse(root.dataset.state))));
-  }
+  for (const root of figures) mounted.push(await mount(root));
   return mounted;
 }
 
