@@ -414,6 +414,10 @@ SETTLED = """async () => {
   if (window.MathJax && MathJax.startup) await MathJax.startup.promise;
   await document.fonts.ready;
   await new Promise(done => requestAnimationFrame(() => requestAnimationFrame(done)));
+  // Transitions under way end first (the phone's drawer fades its sections after a resize):
+  // halfway, a text's colour is not the one it settles at.
+  const ending = document.getAnimations().filter(a => a.effect?.getTiming().iterations < Infinity);
+  await Promise.all(ending.map(a => a.finished.catch(() => {})));
 }"""
 
 PAGE_REPORT = """async () => {

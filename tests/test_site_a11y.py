@@ -82,6 +82,31 @@ def test_axe_finds_nothing_serious_on_any_page(every_page):
 
 
 @pytest.mark.browser
+@pytest.mark.parametrize("scheme", ["light", "dark"])
+def test_each_section_of_the_phones_navigation_drawer_passes_axe_opened(served, scheme):
+    base, browser = served
+    context = context_of(browser, base, viewport={"width": 390, "height": 800}, color_scheme=scheme)
+    found = {}
+    try:
+        page = context.new_page()
+        page.goto(base, wait_until="load")
+        page.click('.md-header label[for="__drawer"]')
+        sections = page.locator(".md-nav--primary > .md-nav__list > .md-nav__item--nested > label")
+        assert sections.count() >= 3  # Lectures, Beyond the slides, API reference
+        for index in range(sections.count()):
+            section = sections.nth(index)
+            name = section.inner_text().strip()
+            section.click()
+            page.evaluate(SETTLED)  # slid in
+            found[name] = serious_violations(page)
+            page.locator(f'label.md-nav__title[for="{section.get_attribute("for")}"]').click()
+            page.evaluate(SETTLED)
+    finally:
+        context.close()
+    assert found and {name: seen for name, seen in found.items() if seen} == {}
+
+
+@pytest.mark.browser
 def test_axe_finds_nothing_serious_on_a_phone_and_a_laptop_in_the_dark(site, served):
     # Every page is audited at 1280 px and laid out at 390 px (test_site's one visit of each);
     # the sample is audited at both widths in the dark, where the colours change.
