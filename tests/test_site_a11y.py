@@ -106,6 +106,33 @@ def test_each_section_of_the_phones_navigation_drawer_passes_axe_opened(served, 
     assert found and {name: seen for name, seen in found.items() if seen} == {}
 
 
+FAINT = """<!doctype html><html lang="en"><head><title>faint</title><style>
+  body { background: #fff; color: #000 } .faint { color: #bbb }</style></head><body><main>
+  <p>Readable, <span class="faint">and not</span>.</p>
+  <pre><code><span class="faint">def</span> f(): <span class="faint">return</span> 1</code></pre>
+  <pre><code><b>g</b> = <span class="faint">2</span></code></pre></main></body></html>"""
+
+
+@pytest.mark.browser
+def test_the_audit_finds_faint_text_and_faint_code_once_for_its_style(served):
+    _, browser = served
+    page = browser.new_page()
+    try:
+        page.set_content(FAINT)
+        nodes = [
+            node["target"][0]
+            for violation in axe_violations(page)
+            if violation["id"] == "color-contrast"
+            for node in violation["nodes"]
+        ]
+        in_code = page.evaluate(
+            "(found) => found.map((s) => !!document.querySelector(s).closest('pre'))", nodes
+        )
+    finally:
+        page.close()
+    assert sorted(in_code) == [False, True]  # the faint words, and one of the three faint tokens
+
+
 @pytest.mark.browser
 def test_axe_finds_nothing_serious_on_a_phone_and_a_laptop_in_the_dark(site, served):
     # Every page is audited at 1280 px and laid out at 390 px (test_site's one visit of each);

@@ -1,6 +1,7 @@
 """axe-core in the browser tests (bundled with ``axe-playwright-python``, offline): a page's
-violations, the serious ones as lines, and which of them lie inside a live figure (this
-project's to fix) rather than around it (the page's, or JupyterLab's)."""
+violations (code's colour contrast checked by style), the serious ones as lines, and which of
+them lie inside a live figure (this project's to fix) rather than around it (the page's, or
+JupyterLab's)."""
 
 from __future__ import annotations
 
@@ -9,11 +10,42 @@ INSIDE_A_FIGURE = """(selectors) => selectors.map(
     selector => !!selector && !!document.querySelector(selector)?.closest('[data-cubic-figure]'))"""
 
 
-def axe_violations(page) -> list[dict]:
-    """axe-core's violations on the page as it is, of every impact."""
-    from axe_playwright_python.sync_playwright import Axe
+# Colour contrast in code by style, not token by token: two tokens of one colour, size and
+# weight on one background have one contrast, and checking each of the thousands of tokens on
+# a notebook page took axe half of its time there (3.3 of 6.3 s on page 05). One token of
+# each style is marked for axe's color-contrast rule; every other rule sees all of the code.
+MARK_CODE_STYLES = """() => {
+    for (const marked of document.querySelectorAll("[data-axe-style]")) {
+        marked.removeAttribute("data-axe-style");
+    }
+    const seen = new Set();
+    const shows = (node) => node.nodeType === Node.TEXT_NODE && node.textContent.trim();
+    for (const token of document.querySelectorAll("pre *")) {
+        if (![...token.childNodes].some(shows)) continue;
+        let behind = token;  // the box that paints behind the token
+        while (behind && getComputedStyle(behind).backgroundColor === "rgba(0, 0, 0, 0)") {
+            behind = behind.parentElement;
+        }
+        const style = getComputedStyle(token);
+        const key = [style.color, style.fontSize, style.fontWeight, style.opacity,
+                     behind ? getComputedStyle(behind).backgroundColor : ""].join(" ");
+        if (!seen.has(key)) token.setAttribute("data-axe-style", "");
+        seen.add(key);
+    }
+}"""
+CONTRAST_BY_STYLE = """() => axe.configure({rules: [
+    {id: "color-contrast", selector: "*:not(pre *), pre [data-axe-style]"}]})"""
 
-    return Axe().run(page).response["violations"]
+
+def axe_violations(page) -> list[dict]:
+    """axe-core's violations on the page as it is, of every impact (code's contrast checked
+    once for each of its styles)."""
+    from axe_playwright_python.base import AXE_SCRIPT
+
+    page.evaluate(AXE_SCRIPT)
+    page.evaluate(MARK_CODE_STYLES)
+    page.evaluate(CONTRAST_BY_STYLE)
+    return page.evaluate("axe.run(document, {resultTypes: ['violations']})")["violations"]
 
 
 def serious(violations: list[dict]) -> list[str]:
