@@ -57,7 +57,7 @@ def every_page(site, served) -> dict[str, dict]:
     visited = {}
     for html in pages(site):
         path = url_of(site, html)
-        context, page, log = visit(browser, base, path)
+        context, page, log = visit(browser, base + path)
         try:
             report = page.evaluate(PAGE_REPORT)
             violations = axe_violations(page)

@@ -460,27 +460,42 @@ PAGE_REPORT = """async () => {
 }""".replace("WIDGETS", repr(", ".join(WIDGET_SELECTORS))).replace("SETTLED", SETTLED)
 
 
-def visit(browser, base: str, path: str):
-    """Open one page with every non-loopback request aborted; return the page and its log."""
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    page = context.new_page()
-    log = {"console": [], "failed": [], "external": []}
+def local_context(browser, **options):
+    """A browser context (1280 x 900 unless ``viewport`` says) that aborts every request to
+    another host; the URLs it aborted are in its ``external`` list."""
+    context = browser.new_context(**{"viewport": {"width": 1280, "height": 900}, **options})
+    context.external = []
 
     def route(route):
         if external(route.request.url):
-            log["external"].append(route.request.url)
+            context.external.append(route.request.url)
             route.abort()
         else:
             route.continue_()
 
     context.route("**/*", route)
+    return context
+
+
+def visit(browser, url: str, width: int = 1280):
+    """Open one page in a `local_context` of its own: (context, page, log). The log holds the
+    page's console errors, failed requests, requests to other hosts and its status."""
+    context = local_context(browser, viewport={"width": width, "height": 900})
+    page = context.new_page()
+    log = {"console": [], "failed": [], "external": context.external}
     page.on("console", lambda m: m.type == "error" and log["console"].append(m.text))
     page.on("pageerror", lambda e: log["console"].append(str(e)))
     page.on("requestfailed", lambda r: log["failed"].append(f"{r.url} {r.failure}"))
     page.on("response", lambda r: r.status >= 400 and log["failed"].append(f"{r.url} {r.status}"))
-    response = page.goto(base + path, wait_until="load")
+    response = page.goto(url, wait_until="load")
     log["status"] = response.status if response else None
     return context, page, log
+
+
+def faults(log: dict) -> dict[str, list[str]]:
+    """What went wrong on a visited page: its log's console errors, failed requests and
+    requests to other hosts, those that are not empty."""
+    return {kind: log[kind] for kind in ("console", "failed", "external") if log[kind]}
 
 
 @pytest.mark.browser
@@ -517,7 +532,7 @@ def test_every_page_in_chromium(site, every_page):
 @pytest.mark.browser
 def test_search_finds_tridiagonal(served):
     base, browser = served
-    context, page, log = visit(browser, base, "")
+    context, page, log = visit(browser, base)
     try:
         results = page.locator(".md-search-result__item")
         deadline = time.monotonic() + 20
@@ -658,7 +673,7 @@ def test_danish_notebook_pages_mount_their_figures_in_danish(site, every_page):
 @pytest.mark.browser
 def test_danish_search_finds_the_convex_hull(served):
     base, browser = served
-    context, page, log = visit(browser, base, f"{DANISH}/")
+    context, page, log = visit(browser, f"{base}{DANISH}/")
     try:
         results = page.locator(".md-search-result__item")
         deadline = time.monotonic() + 20

@@ -18,7 +18,7 @@ import pytest
 from tests import test_site
 from tests.support.axe import axe_violations, serious
 from tests.support.servers import free_port, running
-from tests.test_site import SETTLED, external, pages, url_of
+from tests.test_site import SETTLED, local_context, pages, url_of
 
 # test_site.py's fixtures: the session's one build (`served` and `every_page` are conftest's).
 built, site = test_site.built, test_site.site
@@ -32,22 +32,6 @@ def sample(site: Path) -> list[str]:
     """Home, a notebook page and an API page of each edition that the build has."""
     editions = [""] + [f"{p.parent.name}/" for p in site.glob("*/search/search_index.json")]
     return [e + path for e in editions for path in SAMPLE if (site / e / path).exists()]
-
-
-def context_of(browser, base: str, **options):
-    """A browser context that aborts every request to another host (and records it)."""
-    context = browser.new_context(**options)
-    context.external = []
-
-    def route(route):
-        if external(route.request.url):
-            context.external.append(route.request.url)
-            route.abort()
-        else:
-            route.continue_()
-
-    context.route("**/*", route)
-    return context
 
 
 def serious_violations(page) -> list[str]:
@@ -85,7 +69,7 @@ def test_axe_finds_nothing_serious_on_any_page(every_page):
 @pytest.mark.parametrize("scheme", ["light", "dark"])
 def test_each_section_of_the_phones_navigation_drawer_passes_axe_opened(served, scheme):
     base, browser = served
-    context = context_of(browser, base, viewport={"width": 390, "height": 800}, color_scheme=scheme)
+    context = local_context(browser, viewport={"width": 390, "height": 800}, color_scheme=scheme)
     found = {}
     try:
         page = context.new_page()
@@ -138,9 +122,7 @@ def test_axe_finds_nothing_serious_on_a_phone_and_a_laptop_in_the_dark(site, ser
     # Every page is audited at 1280 px and laid out at 390 px (test_site's one visit of each);
     # the sample is audited at both widths in the dark, where the colours change.
     base, browser = served
-    context = context_of(
-        browser, base, viewport={"width": 1280, "height": 800}, color_scheme="dark"
-    )
+    context = local_context(browser, viewport={"width": 1280, "height": 800}, color_scheme="dark")
     try:
         page = context.new_page()
         found = audit(page, base, sample(site), widths=(1280, 390))
@@ -192,7 +174,7 @@ def test_a_cells_alt_metadata_becomes_its_images_alt(site):
 
 def speech(browser, base: str, path: str) -> tuple[list[str], list[str]]:
     """The speech of the page's first formulas, and every request the page made."""
-    context = context_of(browser, base)
+    context = local_context(browser)
     requests = []
     try:
         page = context.new_page()
@@ -310,7 +292,7 @@ def test_the_404_page_is_styled_from_any_depth(site, served):
     base = f"http://127.0.0.1:{port}/"
     command = [sys.executable, "-c", NOT_FOUND_SERVER, str(port), str(site)]
     with running(command, base):
-        context = context_of(browser, base, viewport={"width": 1280, "height": 900})
+        context = local_context(browser, viewport={"width": 1280, "height": 900})
         failed = []
         try:
             page = context.new_page()

@@ -11,7 +11,7 @@ from __future__ import annotations
 import pytest
 
 from tests import test_site
-from tests.test_site import SETTLED, external
+from tests.test_site import SETTLED, local_context
 
 # test_site.py's fixtures: the session's one build (`served` and `every_page` are conftest's).
 built, site = test_site.built, test_site.site
@@ -73,8 +73,7 @@ LAYOUT = r"""async () => {
 
 
 def layouts(browser, base: str, width: int, paths: list[str]) -> dict[str, dict]:
-    context = browser.new_context(viewport={"width": width, "height": 800})
-    context.route("**/*", lambda r: r.abort() if external(r.request.url) else r.continue_())
+    context = local_context(browser, viewport={"width": width, "height": 800})
     try:
         page = context.new_page()
         found = {}

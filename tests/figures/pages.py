@@ -14,7 +14,7 @@ from pathlib import Path
 from playwright.sync_api import Error as PlaywrightError
 
 from tests.support.servers import free_port, running
-from tests.test_site import SETTLED, external
+from tests.test_site import SETTLED, visit
 
 
 @contextlib.contextmanager
@@ -28,25 +28,10 @@ def serving(folder: Path) -> Iterator[str]:
 
 
 def open_page(browser, url: str, width: int = 1280):
-    """A page at ``url`` with every request to another host aborted: (context, page, log)."""
-    context = browser.new_context(viewport={"width": width, "height": 900})
-    page = context.new_page()
-    log = {"console": [], "failed": [], "external": []}
-
-    def route(route):
-        if external(route.request.url):
-            log["external"].append(route.request.url)
-            route.abort()
-        else:
-            route.continue_()
-
-    context.route("**/*", route)
-    page.on("console", lambda m: m.type == "error" and log["console"].append(m.text))
-    page.on("pageerror", lambda e: log["console"].append(str(e)))
-    page.on("requestfailed", lambda r: log["failed"].append(f"{r.url} {r.failure}"))
-    page.on("response", lambda r: r.status >= 400 and log["failed"].append(f"{r.url} {r.status}"))
-    page.goto(url, wait_until="load")
-    page.evaluate(SETTLED)  # its math typeset: a point found before may move before it is pressed
+    """`visit` ``url`` (every request to another host aborted) and wait until its math is
+    typeset: a point found before may move before it is pressed. (context, page, log)"""
+    context, page, log = visit(browser, url, width)
+    page.evaluate(SETTLED)
     return context, page, log
 
 

@@ -19,6 +19,7 @@ from cubic_curves.numeric.knots import KNOT_KINDS
 from tests.figures.pages import drag, figure_element, open_page, page_html
 from tests.figures.test_site_figures import assert_computed_as_in_python
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 
 def test_keeps_its_signature_and_defaults():
@@ -172,7 +173,7 @@ def browser_figure(static_pages):
     page.evaluate("globalThis.cubicFigures.then(() => true)")
     yield page, page.locator(FIGURE)
     context.close()
-    assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+    assert faults(log) == {}
 
 
 def state(root) -> dict:

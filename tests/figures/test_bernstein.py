@@ -19,6 +19,7 @@ from cubic_curves import numeric
 from cubic_curves.figures import BernsteinApp
 from cubic_curves.figures import bernstein as module
 from tests.figures.pages import drag, figure_element, open_page, page_html
+from tests.test_site import faults
 
 STATIC = Path(module.__file__).parent / "static"
 FIGURE = '[data-cubic-figure="bernstein"]'
@@ -120,7 +121,7 @@ def mounted(static_pages):
     yield mount
     for context, log in opened:
         context.close()
-        assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+        assert faults(log) == {}
 
 
 def state(page) -> dict:

@@ -22,6 +22,7 @@ from cubic_curves import numeric
 from cubic_curves.figures import BezierApp, BezierAsHermiteApp
 from cubic_curves.figures import bezier as module
 from tests.figures.pages import drag, figure_element, open_page, page_html
+from tests.test_site import faults
 
 STATIC = Path(module.__file__).parent / "static"
 FIGURE = '[data-cubic-figure="bezier"]'
@@ -289,7 +290,7 @@ def mounted(static_pages):
     yield mount
     for context, log in opened:
         context.close()
-        assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+        assert faults(log) == {}
 
 
 def state(page) -> dict:

@@ -19,6 +19,7 @@ from cubic_curves.numeric.knots import KNOT_KINDS
 from tests.figures.pages import open_page
 from tests.figures.test_site_figures import assert_computed_as_in_python
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 POINTS = [[0.0, 0.5], [1.5, 3.0], [3.0, 1.0], [4.5, 3.5], [6.0, 1.5]]
 weights = st.floats(-1, 1)
@@ -207,4 +208,4 @@ def test_on_the_site_the_knots_the_weights_and_a_fallback(site_served):
     assert "uniform, since two consecutive points coincide (no chord knots)" in root.inner_text()
     assert_computed_as_in_python(state(), "CatmullRomApp")
     context.close()
-    assert log["console"] == [] and log["external"] == [] and log["failed"] == []
+    assert faults(log) == {}

@@ -17,6 +17,7 @@ from cubic_curves.figures.curvature import DEFAULT_HAND_TANGENTS, DEFAULT_POINTS
 from tests.figures.pages import drag, figure_element, open_page, page_html
 from tests.figures.test_site_figures import assert_computed_as_in_python
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 POINTS = [[0.0, 0.5], [1.5, 3.0], [3.0, 1.0], [4.5, 3.5], [6.0, 1.5]]
 HAND = [[2.0, 2.0], [2.0, 0.0], [2.0, 0.0], [2.0, 0.0], [2.0, -2.0]]
@@ -254,7 +255,7 @@ def browser_figure(static_pages):
     page.evaluate("globalThis.cubicFigures.then(() => true)")
     yield page, page.locator(FIGURE)
     context.close()
-    assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+    assert faults(log) == {}
 
 
 def state(root) -> dict:

@@ -19,6 +19,7 @@ from cubic_curves.figures import DeCasteljauApp
 from cubic_curves.figures import de_casteljau as module
 from tests.figures.pages import drag, figure_element, open_page, page_html
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 FIGURE = '[data-cubic-figure="de_casteljau"]'
 CONTROL = [list(p) for p in module.DEFAULT_CONTROL]
@@ -123,7 +124,7 @@ def mounted(static_pages):
     yield mount
     for context, log in opened:
         context.close()
-        assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+        assert faults(log) == {}
 
 
 def state(page) -> dict:

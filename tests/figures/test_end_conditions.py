@@ -17,6 +17,7 @@ from cubic_curves.figures.natural import DEFAULT_POINTS, END_LIMITS, ENDS
 from tests.figures.pages import drag, open_page
 from tests.figures.test_site_figures import assert_computed_as_in_python
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 POINTS = [[0.0, 0.0], [1.5, 3.0], [3.0, 1.0], [4.5, 3.5], [6.0, 1.5]]
 
@@ -226,7 +227,7 @@ def figure_page(site_served):
     page.evaluate("globalThis.cubicFigures.then(() => true)")  # mounted
     yield page
     context.close()
-    assert log["console"] == [] and log["external"] == [] and log["failed"] == []
+    assert faults(log) == {}
 
 
 @pytest.mark.browser

@@ -20,6 +20,7 @@ from cubic_curves.numeric.knots import KNOT_KINDS
 from tests.figures.pages import drag, figure_element, open_page, page_html
 from tests.figures.test_site_figures import assert_computed_as_in_python
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 POINTS = [[0.0, 1.0], [2.0, 4.0], [4.0, 0.5], [6.0, 3.0]]
 COINCIDE = [[0.0, 1.0], [2.0, 4.0], [2.0, 4.0], [6.0, 3.0]]  # P1 = P2
@@ -167,7 +168,7 @@ def browser_figure(static_pages):
     page.evaluate("globalThis.cubicFigures.then(() => true)")
     yield page, page.locator(FIGURE)
     context.close()
-    assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+    assert faults(log) == {}
 
 
 def state(root) -> dict:

@@ -12,6 +12,7 @@ import pytest
 
 from cubic_curves import numeric
 from tests.figures.pages import drag, open_page, page_html
+from tests.test_site import faults
 
 pytestmark = pytest.mark.browser
 
@@ -45,7 +46,7 @@ def demo(static_pages):
     yield mount
     for context, log in opened:
         context.close()
-        assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+        assert faults(log) == {}
 
 
 def state(page) -> dict:

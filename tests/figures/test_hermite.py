@@ -18,6 +18,7 @@ from cubic_curves.figures import HermiteSegmentApp
 from cubic_curves.figures import hermite as module
 from tests.figures.pages import centre, figure_element, open_page, page_html
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 STATIC = Path(module.__file__).parent / "static"
 FIGURE = '[data-cubic-figure="hermite"]'
@@ -194,7 +195,7 @@ def mounted(static_pages):
     yield mount
     for context, log in opened:
         context.close()
-        assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+        assert faults(log) == {}
 
 
 def state(page) -> dict:

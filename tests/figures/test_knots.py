@@ -19,6 +19,7 @@ from cubic_curves.numeric.knots import KNOT_KINDS
 from tests.figures.pages import open_page
 from tests.figures.test_site_figures import assert_computed_as_in_python
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 COINCIDE = [[0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [3.0, 1.0]]  # P1 = P2
 
@@ -145,4 +146,4 @@ def test_on_the_site_the_checkbox_and_coincident_points(site_served):
     assert state()["knots"]["chord"] is not None
     assert_computed_as_in_python(state(), "KnotsApp")
     context.close()
-    assert log["console"] == [] and log["external"] == [] and log["failed"] == []
+    assert faults(log) == {}

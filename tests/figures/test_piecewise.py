@@ -18,6 +18,7 @@ from cubic_curves.figures import PiecewiseHermiteApp
 from cubic_curves.figures import piecewise as module
 from tests.figures.pages import drag, figure_element, open_page, page_html
 from tests.support.strategies import point_sets
+from tests.test_site import faults
 
 STATIC = Path(module.__file__).parent / "static"
 FIGURE = '[data-cubic-figure="piecewise"]'
@@ -199,7 +200,7 @@ def mounted(static_pages):
     yield mount
     for context, log in opened:
         context.close()
-        assert log["console"] == [] and log["failed"] == [] and log["external"] == []
+        assert faults(log) == {}
 
 
 def state(page) -> dict:

@@ -15,6 +15,7 @@ import pytest
 
 from cubic_curves.numeric import natural_tangents
 from tests.figures.pages import drag, open_page
+from tests.test_site import faults
 
 pytestmark = [pytest.mark.browser, pytest.mark.xdist_group("site")]
 
@@ -44,15 +45,11 @@ REMOUNT = """async (selector) => {
 }"""
 
 
-def opened(site_served):
+def opened(site_served, width: int = 1280):
     base, browser = site_served
-    context, page, log = open_page(browser, base + PAGE)
+    context, page, log = open_page(browser, base + PAGE, width)
     page.evaluate("globalThis.cubicFigures.then(() => true)")  # mounted
     return context, page, log
-
-
-def clean(log: dict) -> bool:
-    return log["console"] == [] and log["external"] == [] and log["failed"] == []
 
 
 @pytest.fixture(scope="module")
@@ -60,19 +57,17 @@ def shared_page(site_served):
     """The page loaded once (the costly part: its math) for the tests that only use its
     figure; the figures' site test and `fresh_page` are the ones that load it anew."""
     context, page, log = opened(site_served)
-    yield page, log, []
+    yield page, log
     context.close()
 
 
 @pytest.fixture
 def figure_page(shared_page):
-    """The page with its figure as mounted from the notebook's state."""
-    page, log, used = shared_page
-    if used:
-        page.evaluate(REMOUNT, FIGURE)
-    used.append(True)
+    """The page with its figure as mounted from the notebook's state (again after the test)."""
+    page, log = shared_page
     yield page, log
-    assert clean(log)
+    assert faults(log) == {}
+    page.evaluate(REMOUNT, FIGURE)
 
 
 @pytest.fixture
@@ -81,7 +76,7 @@ def fresh_page(site_served):
     context, page, log = opened(site_served)
     yield page, log
     context.close()
-    assert clean(log)
+    assert faults(log) == {}
 
 
 def point(page, index: int):
@@ -173,9 +168,7 @@ def test_tab_walks_through_the_points_and_out_again(figure_page):
 
 @pytest.mark.parametrize("width", [390, 1280])
 def test_the_figure_fills_its_column_reads_at_any_width_and_prints(site_served, tmp_path, width):
-    base, browser = site_served
-    context, page, _ = open_page(browser, base + PAGE, width)
-    page.evaluate("globalThis.cubicFigures.then(() => true)")
+    context, page, _ = opened(site_served, width)
     root = page.locator(FIGURE)
     root.scroll_into_view_if_needed()
     boards = root.locator(".cubic-figure__board")
